@@ -1,0 +1,46 @@
+#include "host/compat.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdarg>
+
+namespace mpsdem {
+
+std::string format(const char *fmt, ...)
+{
+  char buf[1024];
+  va_list ap;
+  va_start(ap, fmt);
+  std::vsnprintf(buf, sizeof buf, fmt, ap);
+  va_end(ap);
+  return buf;
+}
+
+double parse_double(LAMMPS_NS::Error *error, const char *keyword, const char *text)
+{
+  char *end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text, &end);
+  if (end == text || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+    error->all(FLERR, format("keyword '%s' expects a number, got '%s'", keyword, text).c_str());
+  return v;
+}
+
+int parse_int(LAMMPS_NS::Error *error, const char *keyword, const char *text)
+{
+  char *end = nullptr;
+  errno = 0;
+  const long v = std::strtol(text, &end, 10);
+  if (end == text || *end != '\0' || errno == ERANGE || v < -2147483647L || v > 2147483647L)
+    error->all(FLERR, format("keyword '%s' expects an integer, got '%s'", keyword, text).c_str());
+  return static_cast<int>(v);
+}
+
+int find_fix(LAMMPS_NS::Modify *modify, const char *id)
+{
+  for (int i = 0; i < modify->nfix; ++i)
+    if (std::strcmp(modify->fix[i]->id, id) == 0) return i;
+  return -1;
+}
+
+}  // namespace mpsdem

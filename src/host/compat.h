@@ -1,0 +1,65 @@
+// The one place where LAMMPS 29Sep2021 and LIGGGHTS 3.8 differ for mpsdem's
+// styles.  Every style includes this instead of choosing host headers itself.
+#pragma once
+
+#if defined(MPSDEM_HOST_LAMMPS) == defined(MPSDEM_HOST_LIGGGHTS)
+#error "define exactly one of MPSDEM_HOST_LAMMPS or MPSDEM_HOST_LIGGGHTS"
+#endif
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "lammps.h"
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix.h"
+#include "compute.h"
+#include "force.h"
+#include "group.h"
+#include "memory.h"
+#include "modify.h"
+#include "neighbor.h"
+#include "update.h"
+
+#if defined(MPSDEM_HOST_LIGGGHTS)
+#define MPSDEM_HOST_NAME "LIGGGHTS"
+// Forward communication of a fix: LIGGGHTS calls it pack_comm/unpack_comm and
+// multiplies the returned count by the number of atoms, so it is per atom.
+#define MPSDEM_FIX_FORWARD_COMM                                                        \
+  int pack_comm(int n, int *list, double *buf, int, int *) override                    \
+  { return pack_forward(n, list, buf) / (n > 0 ? n : 1); }                             \
+  void unpack_comm(int n, int first, double *buf) override { unpack_forward(n, first, buf); }
+// Compute constructors take the argument index by reference.
+#define MPSDEM_COMPUTE_CTOR_ARGS LAMMPS_NS::LAMMPS *lmp, int &iarg, int narg, char **arg
+#define MPSDEM_COMPUTE_BASE_ARGS lmp, iarg, narg, arg
+#define MPSDEM_COMPUTE_FIRST_ARG iarg
+#else
+#define MPSDEM_HOST_NAME "LAMMPS"
+#define MPSDEM_FIX_FORWARD_COMM                                                        \
+  int pack_forward_comm(int n, int *list, double *buf, int, int *) override            \
+  { return pack_forward(n, list, buf); }                                               \
+  void unpack_forward_comm(int n, int first, double *buf) override                     \
+  { unpack_forward(n, first, buf); }
+#define MPSDEM_COMPUTE_CTOR_ARGS LAMMPS_NS::LAMMPS *lmp, int narg, char **arg
+#define MPSDEM_COMPUTE_BASE_ARGS lmp, narg, arg
+#define MPSDEM_COMPUTE_FIRST_ARG 3
+#endif
+
+namespace mpsdem {
+
+// Messages with values, for error->all/one which take a plain string on both
+// hosts (LAMMPS's fmt-style variadic overloads do not exist in LIGGGHTS).
+std::string format(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+
+// Strict number parsing with the keyword named in the error.
+double parse_double(LAMMPS_NS::Error *error, const char *keyword, const char *text);
+int parse_int(LAMMPS_NS::Error *error, const char *keyword, const char *text);
+
+// Index of a fix by ID, -1 if none (the lookup functions differ between hosts).
+int find_fix(LAMMPS_NS::Modify *modify, const char *id);
+
+}  // namespace mpsdem

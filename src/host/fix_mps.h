@@ -1,0 +1,92 @@
+// fix mps: incompressible MPS fluid (doc/fix_mps.rst).
+#pragma once
+
+#include "host/compat.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mps/projection.h"
+
+namespace LAMMPS_NS {
+
+class FixMPS : public Fix, public mps::Exchange {
+ public:
+  FixMPS(class LAMMPS *, int, char **);
+  ~FixMPS() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void initial_integrate(int) override;
+  void post_force(int) override;
+  void reset_dt() override;
+
+  double compute_vector(int) override;
+
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+  double memory_usage() override;
+#if defined(MPSDEM_HOST_LIGGGHTS)
+  double extend_cut_ghost() override;
+#endif
+  MPSDEM_FIX_FORWARD_COMM
+
+  // mps::Exchange
+  void forward(const std::vector<double *> &scalars,
+               const std::vector<double **> &vectors) override;
+
+  // for compute mps/probe, compute mps/front and dump mps/h5
+  const mps::Projection &projection() const { return *projection_; }
+  const double *pressure() const { return pressure_; }
+  const double *number_density() const { return density_; }
+  const double *free_surface() const { return surface_; }
+  int kind_of(int i) const;
+  double l0() const { return cfg_.l0; }
+
+ private:
+  void parse_arguments(int narg, char **arg);
+  int group_bit_of(const char *keyword, const char *name);
+  void refresh_view();
+  void run_numerics(void (FixMPS::*stage)());
+  void stage_explicit();
+  void stage_projection();
+  void check_lost_particles();
+  void report_step();
+  int pack_forward(int n, int *list, double *buf);
+  void unpack_forward(int n, int first, double *buf);
+
+  mps::FluidConfig cfg_;
+  double re_over_l0_ = -1.0;
+  std::string petsc_options_;
+  int every_ = 1;
+  double courant_limit_ = 0.2;
+  int wall_bit_ = 0, dummy_bit_ = 0;
+  std::string wall_group_, dummy_group_;
+
+  std::unique_ptr<mps::Projection> projection_;
+  mps::ParticleView view_;
+  mps::StepReport last_;
+  std::vector<int> kind_;
+  double dt_mps_ = 0.0;
+  bool stage_pending_ = false;
+  long fluid_count_ = -1;
+
+  // per-atom state owned by the fix (migrates with atoms)
+  double *pressure_ = nullptr;
+  double *density_ = nullptr;
+  double *surface_ = nullptr;
+  double **peratom_ = nullptr;   // the three columns above, for f_ID[1..3]
+
+  // what the current forward communication carries
+  std::vector<double *> fwd_scalars_;
+  std::vector<double **> fwd_vectors_;
+};
+
+}  // namespace LAMMPS_NS

@@ -1,0 +1,69 @@
+#include "host/register_styles.h"
+
+#include <map>
+#include <string>
+
+#include "host/compat.h"
+#include "host/compute_mps_front.h"
+#include "host/compute_mps_probe.h"
+#include "host/fix_mps.h"
+#include "output.h"
+
+using namespace LAMMPS_NS;
+
+namespace {
+
+Fix *create_fix_mps(LAMMPS *lmp, int narg, char **arg) { return new FixMPS(lmp, narg, arg); }
+
+#if defined(MPSDEM_HOST_LAMMPS)
+template <class T> Compute *create_compute(LAMMPS *lmp, int narg, char **arg)
+{
+  return new T(lmp, narg, arg);
+}
+#else
+template <class T> Compute *create_compute(LAMMPS *lmp, int iarg, int narg, char **arg)
+{
+  return new T(lmp, iarg, narg, arg);
+}
+#endif
+
+#if defined(MPSDEM_HOST_LIGGGHTS)
+// LIGGGHTS keeps Modify's style maps private and has no registration call.
+// An explicit template instantiation may name private members (C++17
+// [temp.explicit]/14); this hands out pointers to the two maps.
+using FixMap = std::map<std::string, Fix *(*)(LAMMPS *, int, char **)>;
+using ComputeMap = std::map<std::string, Compute *(*)(LAMMPS *, int, int, char **)>;
+
+template <class Tag, typename Tag::type Member> struct Grant {
+  friend typename Tag::type member_of(Tag) { return Member; }
+};
+struct FixMapTag { using type = FixMap *Modify::*; friend type member_of(FixMapTag); };
+struct ComputeMapTag { using type = ComputeMap *Modify::*; friend type member_of(ComputeMapTag); };
+template struct Grant<FixMapTag, &Modify::fix_map>;
+template struct Grant<ComputeMapTag, &Modify::compute_map>;
+#endif
+
+}  // namespace
+
+namespace mpsdem {
+
+const char *style_list()
+{
+  return "  fix mps\n  compute mps/probe\n  compute mps/front\n  dump mps/h5\n";
+}
+
+void register_styles(LAMMPS *lmp)
+{
+#if defined(MPSDEM_HOST_LAMMPS)
+  (*lmp->modify->fix_map)["mps"] = &create_fix_mps;
+  (*lmp->modify->compute_map)["mps/probe"] = &create_compute<ComputeMPSProbe>;
+  (*lmp->modify->compute_map)["mps/front"] = &create_compute<ComputeMPSFront>;
+#else
+  (*(lmp->modify->*member_of(FixMapTag()))) ["mps"] = &create_fix_mps;
+  (*(lmp->modify->*member_of(ComputeMapTag())))["mps/probe"] = &create_compute<ComputeMPSProbe>;
+  (*(lmp->modify->*member_of(ComputeMapTag())))["mps/front"] = &create_compute<ComputeMPSFront>;
+  // dump mps/h5 is inserted by Output::add_dump in main.cpp (LIGGGHTS has no dump map)
+#endif
+}
+
+}  // namespace mpsdem

@@ -1,0 +1,144 @@
+#include "mps/pressure_solver.h"
+
+#include <petscksp.h>
+
+#include <cmath>
+
+#include "mps/error.h"
+
+namespace mps {
+
+struct PressureSolver::Impl {
+  KSP ksp = nullptr;
+  Mat A = nullptr;
+  Vec b = nullptr, x = nullptr;
+  int rows = -1;
+  bool configured = false;
+};
+
+static void check(PetscErrorCode ierr, const char *what)
+{
+  if (ierr != 0) throw Error(std::string("PETSc call failed: ") + what);
+}
+
+PressureSolver::PressureSolver(MPI_Comm comm, double rtol, int max_iterations)
+    : comm_(comm), impl_(new Impl)
+{
+  check(KSPCreate(comm_, &impl_->ksp), "KSPCreate");
+  check(KSPSetOptionsPrefix(impl_->ksp, "mps_"), "KSPSetOptionsPrefix");
+  check(KSPSetType(impl_->ksp, KSPCG), "KSPSetType");
+  PC pc;
+  check(KSPGetPC(impl_->ksp, &pc), "KSPGetPC");
+  check(PCSetType(pc, PCGAMG), "PCSetType");
+  check(KSPSetTolerances(impl_->ksp, rtol, 1e-50, PETSC_DEFAULT, max_iterations),
+        "KSPSetTolerances");
+  check(KSPSetNormType(impl_->ksp, KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
+  check(KSPSetInitialGuessNonzero(impl_->ksp, PETSC_TRUE), "KSPSetInitialGuessNonzero");
+}
+
+PressureSolver::~PressureSolver()
+{
+  if (impl_->A) MatDestroy(&impl_->A);
+  if (impl_->b) VecDestroy(&impl_->b);
+  if (impl_->x) VecDestroy(&impl_->x);
+  if (impl_->ksp) KSPDestroy(&impl_->ksp);
+  delete impl_;
+}
+
+SolveReport PressureSolver::solve(const SparseRows &rows, std::vector<double> &p)
+{
+  const int n = rows.rows();
+  const long lo = rows.first_row, hi = rows.first_row + n;
+
+  // exact preallocation: the pattern changes every step
+  std::vector<PetscInt> d_nnz(n, 0), o_nnz(n, 0);
+  for (int i = 0; i < n; ++i)
+    for (int k = rows.start[i]; k < rows.start[i + 1]; ++k) {
+      const long c = rows.column[k];
+      if (c >= lo && c < hi) ++d_nnz[i];
+      else ++o_nnz[i];
+    }
+  for (int i = 0; i < n; ++i) {
+    d_nnz[i] = std::min<PetscInt>(d_nnz[i], n);
+  }
+
+  if (impl_->A) MatDestroy(&impl_->A);
+  Mat &A = impl_->A;
+  check(MatCreate(comm_, &A), "MatCreate");
+  check(MatSetSizes(A, n, n, PETSC_DETERMINE, PETSC_DETERMINE), "MatSetSizes");
+  check(MatSetType(A, MATAIJ), "MatSetType");
+  check(MatSetOptionsPrefix(A, "mps_"), "MatSetOptionsPrefix");
+  check(MatSeqAIJSetPreallocation(A, 0, d_nnz.data()), "MatSeqAIJSetPreallocation");
+  check(MatMPIAIJSetPreallocation(A, 0, d_nnz.data(), 0, o_nnz.data()),
+        "MatMPIAIJSetPreallocation");
+  for (int i = 0; i < n; ++i) {
+    const PetscInt row = lo + i;
+    const int len = rows.start[i + 1] - rows.start[i];
+    std::vector<PetscInt> cols(rows.column.begin() + rows.start[i],
+                               rows.column.begin() + rows.start[i + 1]);
+    check(MatSetValues(A, 1, &row, len, cols.data(), &rows.value[rows.start[i]], ADD_VALUES),
+          "MatSetValues");
+  }
+  check(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+  check(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+
+  if (n != impl_->rows) {
+    if (impl_->b) VecDestroy(&impl_->b);
+    if (impl_->x) VecDestroy(&impl_->x);
+    check(MatCreateVecs(A, &impl_->x, &impl_->b), "MatCreateVecs");
+    impl_->rows = n;
+  }
+  PetscScalar *bp, *xp;
+  check(VecGetArray(impl_->b, &bp), "VecGetArray");
+  check(VecGetArray(impl_->x, &xp), "VecGetArray");
+  for (int i = 0; i < n; ++i) {
+    bp[i] = rows.rhs[i];
+    xp[i] = p[i];
+  }
+  check(VecRestoreArray(impl_->b, &bp), "VecRestoreArray");
+  check(VecRestoreArray(impl_->x, &xp), "VecRestoreArray");
+
+  check(KSPSetOperators(impl_->ksp, A, A), "KSPSetOperators");
+  if (!impl_->configured) {
+    check(KSPSetFromOptions(impl_->ksp), "KSPSetFromOptions");
+    impl_->configured = true;
+  }
+  check(KSPSolve(impl_->ksp, impl_->b, impl_->x), "KSPSolve");
+
+  SolveReport report;
+  KSPConvergedReason reason;
+  PetscInt its;
+  PetscReal rnorm, bnorm;
+  KSPGetConvergedReason(impl_->ksp, &reason);
+  KSPGetIterationNumber(impl_->ksp, &its);
+  KSPGetResidualNorm(impl_->ksp, &rnorm);
+  VecNorm(impl_->b, NORM_2, &bnorm);
+  report.reason = static_cast<int>(reason);
+  report.reason_name = KSPConvergedReasons[reason];
+  report.iterations = static_cast<int>(its);
+  report.residual = bnorm > 0.0 ? rnorm / bnorm : rnorm;
+
+  const PetscScalar *sol;
+  check(VecGetArrayRead(impl_->x, &sol), "VecGetArrayRead");
+  for (int i = 0; i < n; ++i) p[i] = sol[i];
+  check(VecRestoreArrayRead(impl_->x, &sol), "VecRestoreArrayRead");
+  return report;
+}
+
+std::string PressureSolver::ksp_type() const
+{
+  KSPType t;
+  KSPGetType(impl_->ksp, &t);
+  return t ? t : "";
+}
+
+std::string PressureSolver::pc_type() const
+{
+  PC pc;
+  PCType t;
+  KSPGetPC(impl_->ksp, &pc);
+  PCGetType(pc, &t);
+  return t ? t : "";
+}
+
+}  // namespace mps

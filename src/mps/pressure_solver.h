@@ -1,0 +1,55 @@
+// The pressure Poisson equation as a distributed PETSc matrix (rows = local
+// particles, global ids from MPI_Scan offsets) solved with KSP.  Options use
+// the prefix "mps_", so -mps_ksp_type, -mps_pc_type, ... all work.
+#pragma once
+
+#include <mpi.h>
+#include <string>
+#include <vector>
+
+namespace mps {
+
+// Rows of this rank in compressed form with global column ids.
+struct SparseRows {
+  long first_row = 0;              // global id of local row 0
+  std::vector<int> start{0};       // nrows + 1
+  std::vector<long> column;        // global ids
+  std::vector<double> value;
+  std::vector<double> rhs;
+
+  int rows() const { return static_cast<int>(start.size()) - 1; }
+  void clear() { start.assign(1, 0); column.clear(); value.clear(); rhs.clear(); }
+  void add(long col, double v) { column.push_back(col); value.push_back(v); }
+  void end_row(double b) { rhs.push_back(b); start.push_back(static_cast<int>(column.size())); }
+};
+
+struct SolveReport {
+  int iterations = 0;
+  double residual = 0.0;   // final residual norm / norm of the right-hand side
+  int reason = 0;          // PETSc KSPConvergedReason
+  std::string reason_name;
+  bool converged() const { return reason > 0; }
+};
+
+class PressureSolver {
+ public:
+  // CG with algebraic multigrid by default (the standard-MPS matrix is SPD);
+  // -mps_ksp_type / -mps_pc_type override both.
+  PressureSolver(MPI_Comm comm, double rtol, int max_iterations);
+  ~PressureSolver();
+  PressureSolver(const PressureSolver &) = delete;
+  PressureSolver &operator=(const PressureSolver &) = delete;
+
+  // Solves A p = b; p holds the initial guess on entry (one value per row).
+  SolveReport solve(const SparseRows &rows, std::vector<double> &p);
+
+  std::string ksp_type() const;
+  std::string pc_type() const;
+
+ private:
+  MPI_Comm comm_;
+  struct Impl;
+  Impl *impl_;
+};
+
+}  // namespace mps

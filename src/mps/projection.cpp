@@ -1,0 +1,179 @@
+#include "mps/projection.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "mps/error.h"
+
+namespace mps {
+
+Projection::Projection(const FluidConfig &config, MPI_Comm world)
+    : cfg_(config), world_(world), kernel_(config.kernel, config.re),
+      ops_(calibrate_lattice(config.dimension, config.l0, kernel_)),
+      solver_(new PressureSolver(world, config.rtol, config.max_iterations))
+{
+}
+
+void Projection::mark_included(const ParticleView &p)
+{
+  include_.resize(p.nall);
+  for (int i = 0; i < p.nall; ++i) include_[i] = p.kind[i] != KIND_NONE;
+}
+
+void Projection::explicit_stage(ParticleView &p, Exchange &exchange, double dt)
+{
+  const double *g = cfg_.gravity;
+  std::vector<double> accel(3 * p.nlocal, 0.0);
+  if (cfg_.nu > 0.0) {
+    // only the viscous term needs neighbours: an inviscid run skips the search
+    mark_included(p);
+    exchange.forward({}, {p.v});
+    build_neighbours(p.x, p.nlocal, p.nall, cfg_.dimension, kernel_, include_.data(), list_);
+    for (int i = 0; i < p.nlocal; ++i) {
+      if (p.kind[i] != KIND_FLUID) continue;
+      double lap[3];
+      ops_.laplacian(list_, p.v, i, lap);   // eq. 1.4 on u
+      for (int d = 0; d < 3; ++d) accel[3 * i + d] = cfg_.nu * lap[d];
+    }
+  }
+  const int dim = cfg_.dimension;
+  for (int i = 0; i < p.nlocal; ++i) {
+    if (p.kind[i] != KIND_FLUID) continue;
+    for (int d = 0; d < dim; ++d) {            // eq. 1.5, prediction
+      p.v[i][d] += dt * (g[d] + accel[3 * i + d]);
+      p.x[i][d] += dt * p.v[i][d];
+    }
+  }
+}
+
+StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, double dt)
+{
+  const int nlocal = p.nlocal, nall = p.nall, dim = cfg_.dimension;
+  const double n0 = lattice().n0;
+  mark_included(p);
+  build_neighbours(p.x, nlocal, nall, dim, kernel_, include_.data(), list_);
+
+  // number density at x* and free-surface flags (eqs. 1.2, 1.6, 1.7)
+  long local_rows = 0, local_surface = 0, local_fluid = 0;
+  row_of_.assign(nlocal, -1);
+  for (int i = 0; i < nlocal; ++i) {
+    if (p.kind[i] == KIND_NONE) continue;
+    p.density[i] = ops_.number_density(list_, i);
+    p.surface[i] = 0.0;
+    if (!has_pressure(p.kind[i])) continue;
+    if (p.kind[i] == KIND_FLUID) ++local_fluid;
+    row_of_[i] = static_cast<int>(local_rows++);
+    if (ops_.is_free_surface(list_, p.density[i], i, cfg_.beta, cfg_.aux_threshold)) {
+      p.surface[i] = 1.0;
+      ++local_surface;
+    }
+  }
+
+  // global row ids; ghosts learn theirs by forward communication
+  long first = 0;
+  MPI_Exscan(&local_rows, &first, 1, MPI_LONG, MPI_SUM, world_);
+  int rank;
+  MPI_Comm_rank(world_, &rank);
+  if (rank == 0) first = 0;
+  column_.assign(nall, -1.0);
+  for (int i = 0; i < nlocal; ++i)
+    if (row_of_[i] >= 0 && p.surface[i] == 0.0) column_[i] = double(first + row_of_[i]);
+  exchange.forward({column_.data()}, {});
+
+  // PPE rows (eq. 1.5 with the Laplacian of eq. 1.4), written as A P = b with
+  // A = -lap so that A is symmetric positive definite.  Free-surface rows are
+  // Dirichlet P = 0; their columns drop out of the other rows.
+  const double c = ops_.laplacian_factor();
+  const double source = cfg_.rho / (dt * dt);
+  // calibrated source: (n* - n0)/(kappa n0) is the lattice-exact compression,
+  // so one projection removes the PND error instead of over-shooting by kappa
+  const double source_scale = cfg_.calibrated ? lattice().kappa : 1.0;
+  rows_.clear();
+  rows_.first_row = first;
+  solution_.assign(local_rows, 0.0);
+  for (int i = 0; i < nlocal; ++i) {
+    const int row = row_of_[i];
+    if (row < 0) continue;
+    const long self = first + row;
+    if (p.surface[i] != 0.0) {
+      rows_.add(self, c * n0);
+      rows_.end_row(0.0);
+      continue;
+    }
+    double diag = 0.0;
+    for (int k = list_.start[i]; k < list_.start[i + 1]; ++k) {
+      const int j = list_.index[k];
+      if (!has_pressure(p.kind[j])) continue;
+      const double a = c * list_.weight[k];
+      diag += a;
+      if (column_[j] >= 0.0) rows_.add(static_cast<long>(column_[j]), -a);
+    }
+    rows_.add(self, diag);
+    rows_.end_row(source * (p.density[i] - n0) / (source_scale * n0));
+    solution_[row] = p.pressure[i];
+  }
+
+  StepReport report;
+  report.solve = solver_->solve(rows_, solution_);
+  if (!report.solve.converged()) {
+    char msg[512];
+    std::snprintf(msg, sizeof msg,
+                  "pressure Poisson equation did not converge: %s after %d iterations "
+                  "(relative residual %.3e); reduce the timestep, check the particle "
+                  "setup, or pass e.g. -mps_ksp_max_it / -mps_pc_type options",
+                  report.solve.reason_name.c_str(), report.solve.iterations,
+                  report.solve.residual);
+    throw Error(msg, true);
+  }
+  for (int i = 0; i < nlocal; ++i) {
+    if (p.kind[i] == KIND_NONE) continue;
+    const int row = row_of_[i];
+    p.pressure[i] = row >= 0 ? solution_[row] : 0.0;
+    if (cfg_.clip_negative && p.pressure[i] < 0.0) p.pressure[i] = 0.0;
+    if (!std::isfinite(p.pressure[i]))
+      throw Error("pressure is NaN or infinite after the PPE solve: the flow has "
+                  "diverged; reduce the timestep");
+  }
+  exchange.forward({p.pressure}, {});
+
+  // correction with the stabilised gradient of eq. 1.3
+  shift_buf_.assign(3 * nall, 0.0);
+  shift_rows_.resize(nall);
+  for (int i = 0; i < nall; ++i) shift_rows_[i] = &shift_buf_[3 * i];
+  double max_speed2 = 0.0;
+  for (int i = 0; i < nlocal; ++i) {
+    if (p.kind[i] != KIND_FLUID) continue;
+    double grad[3];
+    ops_.gradient(list_, p.pressure, p.kind, i, true, grad);
+    double speed2 = 0.0;
+    for (int d = 0; d < dim; ++d) {
+      const double du = -dt / cfg_.rho * grad[d];
+      p.v[i][d] += du;
+      shift_buf_[3 * i + d] = dt * du;
+      p.x[i][d] += dt * du;
+      speed2 += p.v[i][d] * p.v[i][d];
+    }
+    if (!std::isfinite(speed2))
+      throw Error("velocity is NaN or infinite after the pressure correction: the flow "
+                  "has diverged; reduce the timestep");
+    max_speed2 = std::max(max_speed2, speed2);
+  }
+  exchange.forward({}, {shift_rows_.data(), p.v});
+  for (int i = nlocal; i < nall; ++i)
+    if (p.kind[i] == KIND_FLUID)
+      for (int d = 0; d < dim; ++d) p.x[i][d] += shift_buf_[3 * i + d];
+
+  double local_max = std::sqrt(max_speed2), global_max = 0.0;
+  MPI_Allreduce(&local_max, &global_max, 1, MPI_DOUBLE, MPI_MAX, world_);
+  long counts[3] = {local_surface, local_fluid, local_rows}, total[3];
+  MPI_Allreduce(counts, total, 3, MPI_LONG, MPI_SUM, world_);
+  report.max_speed = global_max;
+  report.max_courant = global_max * dt / cfg_.l0;
+  report.n_surface = total[0];
+  report.n_fluid = total[1];
+  report.n_rows = total[2];
+  return report;
+}
+
+}  // namespace mps

@@ -1,0 +1,102 @@
+// One MPS step by projection (SCHEMES.md 1.5), split in the two halves the
+// host calls: the explicit stage before the host moves ghosts, the pressure
+// projection after.  No host header: the host hands over a ParticleView and
+// an Exchange.
+#pragma once
+
+#include <mpi.h>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mps/kernel.h"
+#include "mps/lattice.h"
+#include "mps/neighbours.h"
+#include "mps/operators.h"
+#include "mps/pressure_solver.h"
+
+namespace mps {
+
+struct FluidConfig {
+  int dimension = 2;
+  double l0 = 0.0;
+  double re = 0.0;           // absolute kernel radius
+  KernelType kernel = KernelType::Traditional;
+  double rho = 1000.0;
+  double nu = 0.0;           // kinematic viscosity
+  double gravity[3] = {0.0, 0.0, 0.0};
+  double beta = 0.97;        // free-surface threshold (eq. 1.6)
+  double aux_threshold = 0.2;// auxiliary surface test (eq. 1.7), 0 = off
+  // Negative pressures set to zero after the solve (SCHEMES.md 1.5, "common
+  // practical additions"): without it the PND source pulls the second row
+  // below a free surface inwards and P_hat-gradient pairs cluster.
+  bool clip_negative = true;
+  // Operator normalisations from the reference lattice (SCHEMES.md 0); false
+  // gives the literature constants (K&O 1996 PND source unscaled).
+  bool calibrated = true;
+  double rtol = 1e-8;        // KSP relative tolerance
+  int max_iterations = 2000;
+};
+
+// Host arrays, refreshed before each call (the host may reallocate them).
+struct ParticleView {
+  int nlocal = 0, nall = 0;
+  double **x = nullptr, **v = nullptr;
+  const int *kind = nullptr;   // Kind of each local and ghost particle
+  double *pressure = nullptr;  // per local+ghost
+  double *density = nullptr;   // particle number density n*
+  double *surface = nullptr;   // 1 for free-surface particles
+};
+
+// Copies fields of local particles to their ghost images.
+class Exchange {
+ public:
+  virtual ~Exchange() = default;
+  virtual void forward(const std::vector<double *> &scalars,
+                       const std::vector<double **> &vectors) = 0;
+};
+
+struct StepReport {
+  SolveReport solve;
+  double max_courant = 0.0;
+  double max_speed = 0.0;
+  long n_surface = 0;
+  long n_fluid = 0;
+  long n_rows = 0;
+};
+
+class Projection {
+ public:
+  Projection(const FluidConfig &config, MPI_Comm world);
+
+  const FluidConfig &config() const { return cfg_; }
+  const LatticeConstants &lattice() const { return ops_.lattice(); }
+  const Kernel &kernel() const { return kernel_; }
+  PressureSolver &solver() { return *solver_; }
+
+  // u* = u + dt (g + nu lap u),  x* = x + dt u*  for local fluid particles.
+  void explicit_stage(ParticleView &p, Exchange &exchange, double dt);
+
+  // PND at x*, free surface, PPE, correction u = u* - dt/rho grad P, and
+  // x = x* + dt (u - u*); ghosts get the corrected x and u.
+  StepReport projection_stage(ParticleView &p, Exchange &exchange, double dt);
+
+ private:
+  void mark_included(const ParticleView &p);
+
+  FluidConfig cfg_;
+  MPI_Comm world_;
+  Kernel kernel_;
+  Operators ops_;
+  std::unique_ptr<PressureSolver> solver_;
+  NeighbourList list_;
+  std::vector<int> include_;
+  std::vector<double> column_;       // global PPE row of each local+ghost particle, -1 if none
+  std::vector<double> shift_buf_;    // correction displacement, 3 per particle
+  std::vector<double *> shift_rows_;
+  std::vector<int> row_of_;          // local particle -> local row
+  SparseRows rows_;
+  std::vector<double> solution_;
+};
+
+}  // namespace mps
