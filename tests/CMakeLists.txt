@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
-add_executable(test_numerics test_kernel_lattice.cpp)
-target_link_libraries(test_numerics PRIVATE mpsdem_numerics GTest::gtest_main)
+add_executable(test_numerics test_main.cpp test_kernel_lattice.cpp test_operators.cpp test_ppe.cpp)
+target_link_libraries(test_numerics PRIVATE mpsdem_numerics GTest::gtest)
 add_test(NAME numerics COMMAND test_numerics)
+set_tests_properties(numerics PROPERTIES TIMEOUT 120)

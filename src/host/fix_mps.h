@@ -66,7 +66,7 @@ class FixMPS : public Fix, public mps::Exchange {
   double re_over_l0_ = -1.0;
   std::string petsc_options_;
   int every_ = 1;
-  double courant_limit_ = 0.2;
+  double courant_limit_ = 0.5;
   int wall_bit_ = 0, dummy_bit_ = 0;
   std::string wall_group_, dummy_group_;
 

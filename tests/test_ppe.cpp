@@ -1,0 +1,171 @@
+// The assembled and PETSc-solved PPE against an independent dense solve
+// (SCHEMES.md 1.5, free surface 1.6/1.7, walls and dummies 1.8).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mps/projection.h"
+#include "particle_set.h"
+
+using namespace mps;
+
+namespace {
+
+class NoGhosts : public Exchange {
+ public:
+  void forward(const std::vector<double *> &, const std::vector<double **> &) override {}
+};
+
+// Gaussian elimination with partial pivoting
+std::vector<double> dense_solve(std::vector<std::vector<double>> A, std::vector<double> b)
+{
+  const int n = static_cast<int>(b.size());
+  for (int c = 0; c < n; ++c) {
+    int piv = c;
+    for (int r = c + 1; r < n; ++r)
+      if (std::fabs(A[r][c]) > std::fabs(A[piv][c])) piv = r;
+    std::swap(A[c], A[piv]);
+    std::swap(b[c], b[piv]);
+    for (int r = c + 1; r < n; ++r) {
+      const double f = A[r][c] / A[c][c];
+      for (int k = c; k < n; ++k) A[r][k] -= f * A[c][k];
+      b[r] -= f * b[c];
+    }
+  }
+  std::vector<double> x(n);
+  for (int r = n - 1; r >= 0; --r) {
+    double s = b[r];
+    for (int k = r + 1; k < n; ++k) s -= A[r][k] * x[k];
+    x[r] = s / A[r][r];
+  }
+  return x;
+}
+
+}  // namespace
+
+TEST(PPE, MatchesDenseReferenceSolve)
+{
+  const double l0 = 0.01, dt = 1e-3, rho = 1000.0;
+  // jittered fluid block (10 x 8) on one wall row and three dummy rows
+  ParticleSet s;
+  std::vector<int> kind;
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<double> jit(-0.08 * l0, 0.08 * l0);
+  for (int j = -4; j < 8; ++j)
+    for (int i = -3; i < 13; ++i) {
+      const bool fluid = j >= 0 && i >= 0 && i < 10;
+      if (!fluid && j >= 0) continue;
+      if (fluid) s.add(i * l0 + jit(gen), j * l0 + jit(gen), 0.0);
+      else s.add(i * l0, j * l0, 0.0);
+      kind.push_back(fluid ? KIND_FLUID : (j == -1 ? KIND_WALL : KIND_DUMMY));
+    }
+  const int n = s.n;
+
+  FluidConfig cfg;
+  cfg.dimension = 2;
+  cfg.l0 = l0;
+  cfg.re = 2.1 * l0;
+  cfg.rho = rho;
+  cfg.clip_negative = false;
+  cfg.rtol = 1e-12;
+  Projection proj(cfg, MPI_COMM_WORLD);
+
+  std::vector<double> v(3 * n, 0.0), p(n, 0.0), dens(n, 0.0), surf(n, 0.0);
+  std::vector<double *> vrows(n);
+  for (int i = 0; i < n; ++i) vrows[i] = &v[3 * i];
+  ParticleSet before = s;
+  ParticleView view;
+  view.nlocal = view.nall = n;
+  view.x = s.x();
+  view.v = vrows.data();
+  view.kind = kind.data();
+  view.pressure = p.data();
+  view.density = dens.data();
+  view.surface = surf.data();
+  NoGhosts none;
+  proj.projection_stage(view, none, dt);
+
+  // independent reference at the positions the solver saw
+  double **x = before.x();
+  const double re = cfg.re;
+  auto w = [&](double r) { return r < re ? re / r - 1.0 : 0.0; };
+  const LatticeConstants &lat = proj.lattice();
+  std::vector<double> nd(n, 0.0);
+  std::vector<bool> surface(n, false), solved(n, false);
+  for (int i = 0; i < n; ++i) {
+    double sx = 0.0, sy = 0.0;
+    int count = 0;
+    for (int j = 0; j < n; ++j) {
+      const double r = std::hypot(x[j][0] - x[i][0], x[j][1] - x[i][1]);
+      if (j == i || r >= re) continue;
+      nd[i] += w(r);
+      sx += x[j][0] - x[i][0];
+      sy += x[j][1] - x[i][1];
+      ++count;
+    }
+    solved[i] = kind[i] != KIND_DUMMY;
+    surface[i] = solved[i] && (count == 0 || (nd[i] < 0.97 * lat.n0 &&
+                                              (std::fabs(sx) > 0.2 * l0 || std::fabs(sy) > 0.2 * l0)));
+  }
+  std::vector<int> unknown(n, -1);
+  int m = 0;
+  for (int i = 0; i < n; ++i)
+    if (solved[i] && !surface[i]) unknown[i] = m++;
+  ASSERT_GT(m, 30);
+  std::vector<std::vector<double>> A(m, std::vector<double>(m, 0.0));
+  std::vector<double> b(m, 0.0);
+  const double c = 2.0 * 2 / (lat.lambda * lat.n0);
+  for (int i = 0; i < n; ++i) {
+    if (unknown[i] < 0) continue;
+    for (int j = 0; j < n; ++j) {
+      const double r = std::hypot(x[j][0] - x[i][0], x[j][1] - x[i][1]);
+      if (j == i || r >= re || !solved[j]) continue;
+      A[unknown[i]][unknown[i]] += c * w(r);
+      if (unknown[j] >= 0) A[unknown[i]][unknown[j]] -= c * w(r);
+    }
+    b[unknown[i]] = rho / (dt * dt) * (nd[i] - lat.n0) / (lat.kappa * lat.n0);
+  }
+  const std::vector<double> ref = dense_solve(A, b);
+  double scale = 0.0;
+  for (double r : ref) scale = std::max(scale, std::fabs(r));
+  ASSERT_GT(scale, 0.0);
+  for (int i = 0; i < n; ++i) {
+    EXPECT_NEAR(dens[i], nd[i], 1e-12 * lat.n0) << "PND of particle " << i;
+    if (!solved[i]) continue;
+    EXPECT_EQ(surf[i] != 0.0, surface[i]) << "surface flag of particle " << i;
+    const double expected = unknown[i] >= 0 ? ref[unknown[i]] : 0.0;
+    EXPECT_NEAR(p[i], expected, 1e-8 * scale) << "pressure of particle " << i;
+  }
+}
+
+// a compressed lattice gets positive pressure, and the correction pushes it apart
+TEST(PPE, CompressionGivesPositivePressureAndExpansion)
+{
+  const double l0 = 0.01;
+  ParticleSet s = ParticleSet::block(2, 12, 12, 1, 0.97 * l0);   // 3 % compressed
+  const int n = s.n;
+  std::vector<int> kind(n, KIND_FLUID);
+  FluidConfig cfg;
+  cfg.l0 = l0;
+  cfg.re = 2.1 * l0;
+  cfg.clip_negative = false;
+  Projection proj(cfg, MPI_COMM_WORLD);
+  std::vector<double> v(3 * n, 0.0), p(n, 0.0), dens(n), surf(n);
+  std::vector<double *> vrows(n);
+  for (int i = 0; i < n; ++i) vrows[i] = &v[3 * i];
+  ParticleView view;
+  view.nlocal = view.nall = n;
+  view.x = s.x();
+  view.v = vrows.data();
+  view.kind = kind.data();
+  view.pressure = p.data();
+  view.density = dens.data();
+  view.surface = surf.data();
+  NoGhosts none;
+  const double spread_before = s.x()[n - 1][0] - s.x()[0][0];
+  StepReport rep = proj.projection_stage(view, none, 1e-3);
+  EXPECT_TRUE(rep.solve.converged());
+  const int centre = 6 * 12 + 6;
+  EXPECT_GT(p[centre], 0.0);
+  EXPECT_GT(s.x()[n - 1][0] - s.x()[0][0], spread_before);
+}

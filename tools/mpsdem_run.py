@@ -1,0 +1,101 @@
+"""Shared helpers of the tools: find the launchers, run a case, read outputs."""
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+BUILD = os.environ.get("MPSDEM_BUILD", os.path.join(ROOT, "build"))
+LAUNCHERS = {"lammps": "lmp_mps", "liggghts": "liggghts_mps"}
+
+
+def launcher(host):
+    path = os.path.join(BUILD, "bin", LAUNCHERS[host])
+    if not os.path.exists(path):
+        sys.exit(f"mpsdem: {path} not found; build first with 'make build'")
+    return path
+
+
+def mpirun_prefix(np):
+    if np <= 1:
+        return []
+    cmd = ["mpirun", "-np", str(np), "--oversubscribe"]
+    if os.geteuid() == 0:
+        cmd.append("--allow-run-as-root")
+    return cmd
+
+
+def prepare_rundir(case, tag):
+    """A fresh run folder under examples/<case>/out/<tag> with the inputs."""
+    src = os.path.join(ROOT, "examples", case)
+    run = os.path.join(src, "out", tag)
+    if os.path.exists(run):
+        shutil.rmtree(run)
+    os.makedirs(run)
+    for name in os.listdir(src):
+        if name.startswith("in.") or name.endswith(".data"):
+            shutil.copy(os.path.join(src, name), run)
+    return run
+
+
+def run_lammps(host, np, infile, variables, rundir, log="log.mps"):
+    """Runs the launcher; returns (returncode, wall seconds, log text)."""
+    cmd = mpirun_prefix(np) + [launcher(host), "-in", infile, "-log", log, "-echo", "none",
+                               "-screen", "none"]
+    # the examples include ${potentials}/..., by default relative to examples/<case>
+    variables = dict(variables, potentials=os.path.join(ROOT, "potentials"))
+    for key, value in variables.items():
+        cmd += ["-var", key, str(value)]
+    env = dict(os.environ)
+    t0 = time.time()
+    proc = subprocess.run(cmd, cwd=rundir, env=env, stdout=subprocess.PIPE,
+                          stderr=subprocess.STDOUT, text=True)
+    wall = time.time() - t0
+    text = ""
+    logpath = os.path.join(rundir, log)
+    if os.path.exists(logpath):
+        with open(logpath) as f:
+            text = f.read()
+    return proc.returncode, wall, text + proc.stdout
+
+
+def first_error(text):
+    m = re.search(r"^ERROR.*$", text, re.M)
+    return m.group(0) if m else None
+
+
+def read_ave_time(path):
+    """Rows of a fix ave/time file (comments skipped) as lists of floats."""
+    rows = []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#") or not line.strip():
+                continue
+            rows.append([float(v) for v in line.split()])
+    return rows
+
+
+def lattice_n0(text):
+    m = re.search(r"n0 = ([0-9.eE+-]+)", text)
+    return float(m.group(1)) if m else None
+
+
+def read_last_dump(path):
+    """Columns of the last snapshot of a 'dump custom' text file."""
+    with open(path) as f:
+        blocks = f.read().split("ITEM: TIMESTEP")[1:]
+    if not blocks:
+        return None, {}
+    lines = blocks[-1].strip().split("\n")
+    step = int(lines[0])
+    header = None
+    data = []
+    for i, line in enumerate(lines):
+        if line.startswith("ITEM: ATOMS"):
+            header = line.split()[2:]
+            data = [list(map(float, l.split())) for l in lines[i + 1:] if l.strip()]
+            break
+    cols = {h: [row[k] for row in data] for k, h in enumerate(header)}
+    return step, cols
