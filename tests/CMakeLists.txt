@@ -3,3 +3,30 @@ add_executable(test_numerics test_main.cpp test_kernel_lattice.cpp test_operator
 target_link_libraries(test_numerics PRIVATE mpsdem_numerics GTest::gtest)
 add_test(NAME numerics COMMAND test_numerics)
 set_tests_properties(numerics PROPERTIES TIMEOUT 120)
+
+# ---- host-level tests: both launchers, 1 and 2 ranks ----------------------------
+set(PY /usr/bin/python3)
+set(MPSDEM_ENV "MPSDEM_BUILD=${CMAKE_BINARY_DIR}")
+foreach(host lammps liggghts)
+  add_test(NAME parity_ranks_${host} COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/parity/check.py ranks ${host})
+endforeach()
+add_test(NAME parity_hosts COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/parity/check.py hosts)
+
+# regression: the quick variants against the tolerances in tools/validate
+add_test(NAME regression_hydrostatic_quick
+         COMMAND ${PY} ${CMAKE_SOURCE_DIR}/tools/validate hydrostatic --quick)
+add_test(NAME regression_dam_break_ko_quick
+         COMMAND ${PY} ${CMAKE_SOURCE_DIR}/tools/validate dam_break_ko --quick)
+add_test(NAME regression_dam_break_ko_quick_liggghts_np2
+         COMMAND ${PY} ${CMAKE_SOURCE_DIR}/tools/validate dam_break_ko --quick --host liggghts --np 2)
+add_test(NAME regression_hydrostatic_quick_liggghts_np2
+         COMMAND ${PY} ${CMAKE_SOURCE_DIR}/tools/validate hydrostatic --quick --host liggghts --np 2)
+
+# bad input: message and non-zero exit
+add_test(NAME errors COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/errors/check.py)
+
+set_tests_properties(parity_ranks_lammps parity_ranks_liggghts parity_hosts
+  regression_hydrostatic_quick regression_dam_break_ko_quick
+  regression_dam_break_ko_quick_liggghts_np2 regression_hydrostatic_quick_liggghts_np2 errors
+  PROPERTIES ENVIRONMENT "${MPSDEM_ENV}" TIMEOUT 900)
+# the regression runs write into examples/<case>/out/<tag>: distinct tags, no clash

@@ -16,6 +16,9 @@ void petsc_initialize(MPI_Comm world)
   PetscOptionsSetValue(nullptr, "-no_signal_handler", nullptr);
   if (PetscInitializeNoArguments() != 0) throw Error("PETSc failed to initialise");
   PetscPopSignalHandler();
+  // report failures through return codes (turned into host errors), not as
+  // PETSc's own multi-page traceback
+  PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);
 }
 
 void petsc_finalize()

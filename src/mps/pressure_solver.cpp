@@ -82,7 +82,11 @@ SolveReport PressureSolver::solve(const SparseRows &rows, std::vector<double> &p
   check(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
   check(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
 
-  if (n != impl_->rows) {
+  // a new local size on any rank (atoms migrated) needs a fresh KSP setup
+  int changed = n != impl_->rows, any_changed = 0;
+  MPI_Allreduce(&changed, &any_changed, 1, MPI_INT, MPI_MAX, comm_);
+  if (any_changed) {
+    check(KSPReset(impl_->ksp), "KSPReset");
     if (impl_->b) VecDestroy(&impl_->b);
     if (impl_->x) VecDestroy(&impl_->x);
     check(MatCreateVecs(A, &impl_->x, &impl_->b), "MatCreateVecs");

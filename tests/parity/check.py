@@ -1,0 +1,67 @@
+#!/usr/bin/python3
+"""Parity checks: the same read_data input on 1 and 2 ranks, and on LAMMPS
+and LIGGGHTS.  Pressures after 60 steps (particles crossing the rank and the
+periodic boundary) must agree to the solver tolerance.
+
+  check.py ranks HOST     1 vs 2 ranks on one host
+  check.py hosts          LAMMPS vs LIGGGHTS, 2 ranks
+"""
+import os
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "tools"))
+import mpsdem_run as R  # noqa: E402
+
+TOL = 1e-6
+
+
+def run(host, np, workdir, tag):
+    out = f"{tag}.dump"
+    fmt = '"%d %d %.16g %.16g %.16g %.16g %.16g %.16g"'
+    with open(os.path.join(workdir, "dump_format.in"), "w") as f:
+        f.write(f"dump_modify d format {'line ' if host == 'lammps' else ''}{fmt}\n")
+    cmd = R.mpirun_prefix(np) + [R.launcher(host), "-in", os.path.join(HERE, "in.parity"),
+                                 "-var", "out", out, "-log", f"log.{tag}", "-screen", "none"]
+    proc = subprocess.run(cmd, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if proc.returncode != 0:
+        print(proc.stdout)
+        with open(os.path.join(workdir, f"log.{tag}")) as f:
+            print(f.read()[-3000:])
+        sys.exit(f"FAIL: {host} on {np} rank(s) did not run")
+    step, cols = R.read_last_dump(os.path.join(workdir, out))
+    return step, cols
+
+
+def compare(a, b, label):
+    (sa, ca), (sb, cb) = a, b
+    assert sa == sb == 60, f"dumps at steps {sa}, {sb}"
+    assert ca["id"] == cb["id"], "different atom sets"
+    pa, pb = ca["f_water[1]"], cb["f_water[1]"]
+    scale = max(abs(p) for p in pa)
+    assert scale > 100.0, f"pressures too small to compare ({scale})"
+    diff = max(abs(x - y) for x, y in zip(pa, pb)) / scale
+    dx = max(abs(x - y) for x, y in zip(ca["x"], cb["x"]))
+    crossed = sum(1 for x0, x1 in zip(ca["x"], ca["vx"]) if x1 > 0.5)  # moving fluid
+    print(f"{label}: max relative pressure difference {diff:.3e} (tolerance {TOL}), "
+          f"max position difference {dx:.3e} m, {crossed} moving particles")
+    if not diff <= TOL:
+        sys.exit(f"FAIL: {label}")
+
+
+def main():
+    with tempfile.TemporaryDirectory() as work:
+        subprocess.run(["/usr/bin/python3", os.path.join(HERE, "make_data.py"),
+                        os.path.join(work, "parity.data")], check=True)
+        if sys.argv[1] == "ranks":
+            host = sys.argv[2]
+            compare(run(host, 1, work, "np1"), run(host, 2, work, "np2"), f"{host} 1 vs 2 ranks")
+        else:
+            compare(run("lammps", 2, work, "lmp"), run("liggghts", 2, work, "lig"), "LAMMPS vs LIGGGHTS")
+    print("1 passed, 0 failed")
+
+
+if __name__ == "__main__":
+    main()
