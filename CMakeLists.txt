@@ -33,7 +33,8 @@ add_library(mpsdem_numerics STATIC
   src/mps/operators.cpp
   src/mps/pressure_solver.cpp
   src/mps/projection.cpp
-  src/mps/petsc_runtime.cpp)
+  src/mps/petsc_runtime.cpp
+  src/mps/h5_writer.cpp)
 target_include_directories(mpsdem_numerics PUBLIC src ${HDF5_C_INCLUDE_DIRS})
 target_link_libraries(mpsdem_numerics PUBLIC PkgConfig::PETSc MPI::MPI_CXX ${HDF5_C_LIBRARIES})
 set_target_properties(mpsdem_numerics PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -43,6 +44,7 @@ set(MPSDEM_HOST_SOURCES
   src/host/fix_mps.cpp
   src/host/compute_mps_probe.cpp
   src/host/compute_mps_front.cpp
+  src/host/dump_mps_h5.cpp
   src/host/register_styles.cpp
   src/host/compat.cpp
   src/host/main.cpp)

@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
-add_executable(test_numerics test_main.cpp test_kernel_lattice.cpp test_operators.cpp test_ppe.cpp)
+add_executable(test_numerics test_main.cpp test_kernel_lattice.cpp test_operators.cpp test_ppe.cpp
+  test_h5.cpp)
 target_link_libraries(test_numerics PRIVATE mpsdem_numerics GTest::gtest)
 add_test(NAME numerics COMMAND test_numerics)
 set_tests_properties(numerics PROPERTIES TIMEOUT 120)
@@ -11,6 +12,11 @@ foreach(host lammps liggghts)
   add_test(NAME parity_ranks_${host} COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/parity/check.py ranks ${host})
 endforeach()
 add_test(NAME parity_hosts COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/parity/check.py hosts)
+foreach(host lammps liggghts)
+  add_test(NAME parity_ranks_tank_${host}
+           COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/parity/check.py ranks ${host} tank)
+endforeach()
+add_test(NAME parity_hosts_tank COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/parity/check.py hosts tank)
 
 # regression: the quick variants against the tolerances in tools/validate
 add_test(NAME regression_hydrostatic_quick
@@ -26,7 +32,13 @@ add_test(NAME regression_hydrostatic_quick_liggghts_np2
 add_test(NAME errors COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/errors/check.py)
 
 set_tests_properties(parity_ranks_lammps parity_ranks_liggghts parity_hosts
+  parity_ranks_tank_lammps parity_ranks_tank_liggghts parity_hosts_tank
   regression_hydrostatic_quick regression_dam_break_ko_quick
   regression_dam_break_ko_quick_liggghts_np2 regression_hydrostatic_quick_liggghts_np2 errors
   PROPERTIES ENVIRONMENT "${MPSDEM_ENV}" TIMEOUT 900)
 # the regression runs write into examples/<case>/out/<tag>: distinct tags, no clash
+
+# dump mps/h5 on both launchers, 2 ranks against 1 (reads the files with h5py)
+add_test(NAME dump_h5 COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dump_h5_check.py
+         --bin ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(dump_h5 PROPERTIES TIMEOUT 300)

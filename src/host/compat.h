@@ -28,10 +28,12 @@
 #if defined(MPSDEM_HOST_LIGGGHTS)
 #define MPSDEM_HOST_NAME "LIGGGHTS"
 // Forward communication of a fix: LIGGGHTS calls it pack_comm/unpack_comm and
-// multiplies the returned count by the number of atoms, so it is per atom.
+// sizes both the send AND the receive by (returned value) x (atom count), so
+// the return is values PER ATOM, and must be so even when this rank sends no
+// atom in a swap (else it receives nothing from its neighbour).
 #define MPSDEM_FIX_FORWARD_COMM                                                        \
   int pack_comm(int n, int *list, double *buf, int, int *) override                    \
-  { return pack_forward(n, list, buf) / (n > 0 ? n : 1); }                             \
+  { pack_forward(n, list, buf); return forward_width(); }                              \
   void unpack_comm(int n, int first, double *buf) override { unpack_forward(n, first, buf); }
 // Compute constructors take the argument index by reference.
 #define MPSDEM_COMPUTE_CTOR_ARGS LAMMPS_NS::LAMMPS *lmp, int &iarg, int narg, char **arg

@@ -60,6 +60,7 @@ class FixMPS : public Fix, public mps::Exchange {
   void check_lost_particles();
   void report_step();
   int pack_forward(int n, int *list, double *buf);
+  int forward_width() const { return static_cast<int>(fwd_scalars_.size() + 3 * fwd_vectors_.size()); }
   void unpack_forward(int n, int first, double *buf);
 
   mps::FluidConfig cfg_;

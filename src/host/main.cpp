@@ -31,12 +31,13 @@ void LAMMPS::post_create()
   original(this);
 }
 
-#if defined(MPSDEM_HOST_LIGGGHTS) && defined(MPSDEM_HAVE_DUMP)
+#if defined(MPSDEM_HOST_LIGGGHTS)
 #include "host/dump_mps_h5.h"
 // LIGGGHTS builds dumps from a compiled-in if/else chain, with no table to add
 // to.  For 'dump ID group mps/h5 N file ...' the host's own add_dump creates a
-// plain atom dump (so that every_dump, IDs and the rest of Output's
-// bookkeeping are the host's), which is then replaced by the mps/h5 dump.
+// plain xyz dump (LIGGGHTS 3.8 has no 'atom' style) so that every_dump, IDs
+// and the rest of Output's bookkeeping are the host's; it is then replaced by
+// the mps/h5 dump.
 void Output::add_dump(int narg, char **arg)
 {
   using Original = void (*)(Output *, int, char **);
@@ -51,8 +52,8 @@ void Output::add_dump(int narg, char **arg)
     return;
   }
   if (narg < 5) error->all(FLERR, "dump mps/h5 needs: dump ID group-ID mps/h5 N file.h5 [keywords]");
-  char atom_style[] = "atom";
-  char *plain[5] = {arg[0], arg[1], atom_style, arg[3], arg[4]};
+  char placeholder_style[] = "xyz";
+  char *plain[5] = {arg[0], arg[1], placeholder_style, arg[3], arg[4]};
   original(this, 5, plain);
   delete dump[ndump - 1];
   dump[ndump - 1] = new DumpMPSH5(lmp, narg, arg);

@@ -6,6 +6,7 @@
 #include "host/compat.h"
 #include "host/compute_mps_front.h"
 #include "host/compute_mps_probe.h"
+#include "host/dump_mps_h5.h"
 #include "host/fix_mps.h"
 #include "output.h"
 
@@ -16,6 +17,8 @@ namespace {
 Fix *create_fix_mps(LAMMPS *lmp, int narg, char **arg) { return new FixMPS(lmp, narg, arg); }
 
 #if defined(MPSDEM_HOST_LAMMPS)
+Dump *create_dump_mps_h5(LAMMPS *lmp, int narg, char **arg) { return new DumpMPSH5(lmp, narg, arg); }
+
 template <class T> Compute *create_compute(LAMMPS *lmp, int narg, char **arg)
 {
   return new T(lmp, narg, arg);
@@ -58,6 +61,7 @@ void register_styles(LAMMPS *lmp)
   (*lmp->modify->fix_map)["mps"] = &create_fix_mps;
   (*lmp->modify->compute_map)["mps/probe"] = &create_compute<ComputeMPSProbe>;
   (*lmp->modify->compute_map)["mps/front"] = &create_compute<ComputeMPSFront>;
+  (*lmp->output->dump_map)["mps/h5"] = &create_dump_mps_h5;
 #else
   (*(lmp->modify->*member_of(FixMapTag()))) ["mps"] = &create_fix_mps;
   (*(lmp->modify->*member_of(ComputeMapTag())))["mps/probe"] = &create_compute<ComputeMPSProbe>;

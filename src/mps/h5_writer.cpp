@@ -169,6 +169,7 @@ void H5Writer::write(std::int64_t step, double time, const Snapshot &local)
       Handle fspace(H5Screate_simple(rank, dims, nullptr), H5Sclose);
       Handle d(H5Dcreate2(group, dset, file_type, fspace, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose);
       if (!fspace.ok() || !d.ok()) fail("cannot create dataset /" + name + "/" + dset, false);
+      if (total == 0) return;   // no storage to write to (same on every rank)
 
       const hsize_t start[2] = {static_cast<hsize_t>(offset), 0};
       const hsize_t count[2] = {static_cast<hsize_t>(n), static_cast<hsize_t>(cols)};

@@ -3,6 +3,7 @@
 #include <petscksp.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "mps/error.h"
 
@@ -13,27 +14,39 @@ struct PressureSolver::Impl {
   Mat A = nullptr;
   Vec b = nullptr, x = nullptr;
   int rows = -1;
-  bool configured = false;
 };
 
 static void check(PetscErrorCode ierr, const char *what)
 {
-  if (ierr != 0) throw Error(std::string("PETSc call failed: ") + what);
+  if (ierr == 0) return;
+  const char *text = nullptr;
+  PetscErrorMessage(ierr, &text, nullptr);
+  throw Error(std::string("PETSc call failed: ") + what + " (" + (text ? text : "unknown") +
+              "); rerun with -mps_ksp_view or another -mps_pc_type to diagnose");
 }
 
 PressureSolver::PressureSolver(MPI_Comm comm, double rtol, int max_iterations)
-    : comm_(comm), impl_(new Impl)
+    : comm_(comm), rtol_(rtol), max_iterations_(max_iterations), impl_(new Impl)
 {
+  create_ksp();
+}
+
+// A KSP bound to one layout: rebuilt when the local sizes change, since a
+// preconditioner (GAMG in particular) cannot be moved to another layout.
+void PressureSolver::create_ksp()
+{
+  if (impl_->ksp) KSPDestroy(&impl_->ksp);
   check(KSPCreate(comm_, &impl_->ksp), "KSPCreate");
   check(KSPSetOptionsPrefix(impl_->ksp, "mps_"), "KSPSetOptionsPrefix");
   check(KSPSetType(impl_->ksp, KSPCG), "KSPSetType");
   PC pc;
   check(KSPGetPC(impl_->ksp, &pc), "KSPGetPC");
   check(PCSetType(pc, PCGAMG), "PCSetType");
-  check(KSPSetTolerances(impl_->ksp, rtol, 1e-50, PETSC_DEFAULT, max_iterations),
+  check(KSPSetTolerances(impl_->ksp, rtol_, 1e-50, PETSC_DEFAULT, max_iterations_),
         "KSPSetTolerances");
   check(KSPSetNormType(impl_->ksp, KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
   check(KSPSetInitialGuessNonzero(impl_->ksp, PETSC_TRUE), "KSPSetInitialGuessNonzero");
+  check(KSPSetFromOptions(impl_->ksp), "KSPSetFromOptions");
 }
 
 PressureSolver::~PressureSolver()
@@ -86,7 +99,7 @@ SolveReport PressureSolver::solve(const SparseRows &rows, std::vector<double> &p
   int changed = n != impl_->rows, any_changed = 0;
   MPI_Allreduce(&changed, &any_changed, 1, MPI_INT, MPI_MAX, comm_);
   if (any_changed) {
-    check(KSPReset(impl_->ksp), "KSPReset");
+    create_ksp();
     if (impl_->b) VecDestroy(&impl_->b);
     if (impl_->x) VecDestroy(&impl_->x);
     check(MatCreateVecs(A, &impl_->x, &impl_->b), "MatCreateVecs");
@@ -103,10 +116,6 @@ SolveReport PressureSolver::solve(const SparseRows &rows, std::vector<double> &p
   check(VecRestoreArray(impl_->x, &xp), "VecRestoreArray");
 
   check(KSPSetOperators(impl_->ksp, A, A), "KSPSetOperators");
-  if (!impl_->configured) {
-    check(KSPSetFromOptions(impl_->ksp), "KSPSetFromOptions");
-    impl_->configured = true;
-  }
   check(KSPSolve(impl_->ksp, impl_->b, impl_->x), "KSPSolve");
 
   SolveReport report;
@@ -121,6 +130,26 @@ SolveReport PressureSolver::solve(const SparseRows &rows, std::vector<double> &p
   report.reason_name = KSPConvergedReasons[reason];
   report.iterations = static_cast<int>(its);
   report.residual = bnorm > 0.0 ? rnorm / bnorm : rnorm;
+  if (reason < 0) {
+    // diagnostics for the error message: a nonsymmetric matrix means
+    // inconsistent neighbour lists across ranks; a tiny diagonal, a
+    // particle with no coupling
+    PetscBool symmetric = PETSC_FALSE;
+    MatIsSymmetric(A, 1e-10, &symmetric);
+    Vec d;
+    MatCreateVecs(A, &d, nullptr);
+    MatGetDiagonal(A, d);
+    PetscReal dmin = 0.0, dmax = 0.0;
+    VecMin(d, nullptr, &dmin);
+    VecMax(d, nullptr, &dmax);
+    VecDestroy(&d);
+    PetscInt global_rows = 0;
+    MatGetSize(A, &global_rows, nullptr);
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "matrix: %ld rows, %s, diagonal in [%.3e, %.3e]",
+                  (long) global_rows, symmetric ? "symmetric" : "NOT symmetric", dmin, dmax);
+    report.diagnostics = buf;
+  }
 
   const PetscScalar *sol;
   check(VecGetArrayRead(impl_->x, &sol), "VecGetArrayRead");

@@ -28,6 +28,7 @@ struct SolveReport {
   double residual = 0.0;   // final residual norm / norm of the right-hand side
   int reason = 0;          // PETSc KSPConvergedReason
   std::string reason_name;
+  std::string diagnostics;   // filled when the solve failed
   bool converged() const { return reason > 0; }
 };
 
@@ -47,7 +48,11 @@ class PressureSolver {
   std::string pc_type() const;
 
  private:
+  void create_ksp();
+
   MPI_Comm comm_;
+  double rtol_;
+  int max_iterations_;
   struct Impl;
   Impl *impl_;
 };

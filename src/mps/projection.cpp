@@ -109,6 +109,15 @@ StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, dou
       diag += a;
       if (column_[j] >= 0.0) rows_.add(static_cast<long>(column_[j]), -a);
     }
+    if (diag <= 0.0) {
+      // no fluid or wall neighbour (e.g. only dummies around): nothing to
+      // couple to, so the row would be empty; treat it as free surface
+      rows_.add(self, c * n0);
+      rows_.end_row(0.0);
+      p.surface[i] = 1.0;
+      ++local_surface;
+      continue;
+    }
     rows_.add(self, diag);
     rows_.end_row(source * (p.density[i] - n0) / (source_scale * n0));
     solution_[row] = p.pressure[i];
@@ -120,10 +129,10 @@ StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, dou
     char msg[512];
     std::snprintf(msg, sizeof msg,
                   "pressure Poisson equation did not converge: %s after %d iterations "
-                  "(relative residual %.3e); reduce the timestep, check the particle "
+                  "(relative residual %.3e; %s); reduce the timestep, check the particle "
                   "setup, or pass e.g. -mps_ksp_max_it / -mps_pc_type options",
                   report.solve.reason_name.c_str(), report.solve.iterations,
-                  report.solve.residual);
+                  report.solve.residual, report.solve.diagnostics.c_str());
     throw Error(msg, true);
   }
   for (int i = 0; i < nlocal; ++i) {

@@ -34,7 +34,7 @@ struct FluidConfig {
   // Operator normalisations from the reference lattice (SCHEMES.md 0); false
   // gives the literature constants (K&O 1996 PND source unscaled).
   bool calibrated = true;
-  double rtol = 1e-8;        // KSP relative tolerance
+  double rtol = 1e-6;        // KSP relative tolerance (HOSTS.md: 1e-6 with the previous pressure as guess)
   int max_iterations = 2000;
 };
 

@@ -3,8 +3,8 @@
 and LIGGGHTS.  Pressures after 60 steps (particles crossing the rank and the
 periodic boundary) must agree to the solver tolerance.
 
-  check.py ranks HOST     1 vs 2 ranks on one host
-  check.py hosts          LAMMPS vs LIGGGHTS, 2 ranks
+  check.py ranks HOST [channel|tank]   1 vs 2 ranks on one host
+  check.py hosts [channel|tank]        LAMMPS vs LIGGGHTS, 2 ranks
 """
 import os
 import subprocess
@@ -18,13 +18,13 @@ import mpsdem_run as R  # noqa: E402
 TOL = 1e-6
 
 
-def run(host, np, workdir, tag):
+def run(host, np, workdir, tag, geometry):
     out = f"{tag}.dump"
     fmt = '"%d %d %.16g %.16g %.16g %.16g %.16g %.16g"'
     with open(os.path.join(workdir, "dump_format.in"), "w") as f:
         f.write(f"dump_modify d format {'line ' if host == 'lammps' else ''}{fmt}\n")
     cmd = R.mpirun_prefix(np) + [R.launcher(host), "-in", os.path.join(HERE, "in.parity"),
-                                 "-var", "out", out, "-log", f"log.{tag}", "-screen", "none"]
+                                 "-var", "out", out, "-var", "xbound", "p" if geometry == "channel" else "f", "-log", f"log.{tag}", "-screen", "none"]
     proc = subprocess.run(cmd, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     if proc.returncode != 0:
         print(proc.stdout)
@@ -35,7 +35,7 @@ def run(host, np, workdir, tag):
     return step, cols
 
 
-def compare(a, b, label):
+def compare(a, b, label, geometry):
     (sa, ca), (sb, cb) = a, b
     assert sa == sb == 60, f"dumps at steps {sa}, {sb}"
     assert ca["id"] == cb["id"], "different atom sets"
@@ -44,22 +44,27 @@ def compare(a, b, label):
     assert scale > 100.0, f"pressures too small to compare ({scale})"
     diff = max(abs(x - y) for x, y in zip(pa, pb)) / scale
     dx = max(abs(x - y) for x, y in zip(ca["x"], cb["x"]))
-    crossed = sum(1 for x0, x1 in zip(ca["x"], ca["vx"]) if x1 > 0.5)  # moving fluid
-    print(f"{label}: max relative pressure difference {diff:.3e} (tolerance {TOL}), "
-          f"max position difference {dx:.3e} m, {crossed} moving particles")
+    moving = sum(1 for v in ca["vx"] if abs(v) > 0.01)
+    print(f"{label} ({geometry}): max relative pressure difference {diff:.3e} (tolerance {TOL}), "
+          f"max position difference {dx:.3e} m, {moving} moving particles")
     if not diff <= TOL:
         sys.exit(f"FAIL: {label}")
 
 
 def main():
     with tempfile.TemporaryDirectory() as work:
-        subprocess.run(["/usr/bin/python3", os.path.join(HERE, "make_data.py"),
-                        os.path.join(work, "parity.data")], check=True)
         if sys.argv[1] == "ranks":
-            host = sys.argv[2]
-            compare(run(host, 1, work, "np1"), run(host, 2, work, "np2"), f"{host} 1 vs 2 ranks")
+            host, geometry = sys.argv[2], (sys.argv[3] if len(sys.argv) > 3 else "channel")
         else:
-            compare(run("lammps", 2, work, "lmp"), run("liggghts", 2, work, "lig"), "LAMMPS vs LIGGGHTS")
+            host, geometry = None, (sys.argv[2] if len(sys.argv) > 2 else "channel")
+        subprocess.run(["/usr/bin/python3", os.path.join(HERE, "make_data.py"), geometry,
+                        os.path.join(work, "parity.data")], check=True)
+        if host:
+            compare(run(host, 1, work, "np1", geometry), run(host, 2, work, "np2", geometry),
+                    f"{host} 1 vs 2 ranks", geometry)
+        else:
+            compare(run("lammps", 2, work, "lmp", geometry), run("liggghts", 2, work, "lig", geometry),
+                    "LAMMPS vs LIGGGHTS", geometry)
     print("1 passed, 0 failed")
 
 

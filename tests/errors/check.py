@@ -1,0 +1,99 @@
+#!/usr/bin/python3
+"""Bad input stops the run with a message naming the problem and the fix, and
+a non-zero exit, never a segfault (issue: errors).  Each case is a small input
+run on lmp_mps (and the ones that touch host differences on liggghts_mps too).
+"""
+import os
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "tools"))
+import mpsdem_run as R  # noqa: E402
+
+# a small tank: water block on a floor (wall + dummies), closed at the sides
+BASE = """
+units       si
+dimension   2
+boundary    f f p
+atom_style  sphere
+atom_modify map array sort 0 0.0
+region      box block -0.04 0.24 -0.04 {top} -0.005 0.005 units box
+create_box  3 box
+lattice     sq 0.01 origin 0.5 0.5 0.0
+region      water block 0 0.2 0 0.1 -0.005 0.005 units box
+region      wallring block -0.01 0.21 -0.01 0.15 -0.005 0.005 units box
+region      inner block 0 0.2 0 0.2 -0.005 0.005 side out units box
+region      wall intersect 2 wallring inner
+region      dumbox block -0.04 0.24 -0.04 0.15 -0.005 0.005 units box
+region      notwall block -0.01 0.21 -0.01 0.2 -0.005 0.005 side out units box
+region      dummy intersect 2 dumbox notwall
+create_atoms 1 region water
+create_atoms 2 region wall
+create_atoms 3 region dummy
+set         group all diameter 0.01
+group       water type 1
+group       wall type 2
+group       dummy type 3
+neighbor    0.005 bin
+neigh_modify delay 0 every 1 check yes binsize 0.02
+timestep    {dt}
+{pre}
+fix         water {fgroup} mps l0 0.01 rho 1000 nu 1e-6 gravity 0 {g} 0 wall wall dummy dummy {extra}
+{post}
+run         {steps}
+"""
+
+
+def case(name, expect, extra="", dt="1e-3", steps=20, fgroup="water", pre="", post="", g="-9.81",
+         top="0.3", hosts=("lammps",)):
+    return dict(name=name, expect=expect, extra=extra, dt=dt, steps=steps, fgroup=fgroup, pre=pre,
+                post=post, g=g, top=top, hosts=hosts)
+
+
+CASES = [
+    case("unknown keyword", "unknown keyword 'colour'", extra="colour blue", hosts=("lammps", "liggghts")),
+    case("missing value", "keyword 'rho' needs 1 value", extra="rho"),
+    case("bad number", "keyword 'nu' expects a number, got 'fast'", extra="nu fast"),
+    case("missing group", "wall group 'walls' does not exist", extra="wall walls"),
+    case("empty fluid group", "fluid group 'nobody' is empty", fgroup="nobody", pre="group nobody empty"),
+    case("re not above l0", "must be larger than l0", extra="re 0.9"),
+    case("re beyond periodic box", "larger than half the periodic box",
+         pre="change_box all boundary p f p", extra="re 16"),
+    case("courant limit", "Courant number", extra="courant 0.001", steps=200,
+         hosts=("lammps", "liggghts")),
+    case("ppe not converging", "did not converge: DIVERGED_ITS", extra="max_iter 1 -mps_pc_type jacobi"),
+    case("nan velocity", "non-finite position", pre="variable huge atom 1e308*1e308\nset group water vx v_huge"),
+    case("lost atoms", "fluid particles were lost", top="0.101", g="9.81", dt="2e-3", steps=400,
+         extra="courant 100"),
+    case("unknown kernel", "unknown kernel 'cubic'", extra="kernel cubic"),
+    case("unknown scheme", "scheme 'CMPS-XYZ' is not available", extra="scheme CMPS-XYZ"),
+]
+
+
+def main():
+    failures = 0
+    with tempfile.TemporaryDirectory() as work:
+        for c in CASES:
+            for host in c["hosts"]:
+                text = BASE.format(**{k: v for k, v in c.items() if k not in ("name", "expect", "hosts")})
+                path = os.path.join(work, "in.case")
+                with open(path, "w") as f:
+                    f.write(text)
+                proc = subprocess.run([R.launcher(host), "-in", path, "-log", "none"], cwd=work,
+                                      stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace",
+                                      timeout=300)
+                ok = proc.returncode not in (0, -11, 139) and c["expect"] in proc.stdout
+                line = next((l for l in proc.stdout.splitlines() if "ERROR" in l), "(no ERROR line)")
+                print(f"{'ok  ' if ok else 'FAIL'} {c['name']} [{host}] exit {proc.returncode}: {line[:160]}")
+                if not ok:
+                    failures += 1
+                    print(proc.stdout[-2000:])
+    total = sum(len(c["hosts"]) for c in CASES)
+    print(f"{total - failures} passed, {failures} failed")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
