@@ -18,6 +18,12 @@ foreach(host lammps liggghts)
 endforeach()
 add_test(NAME parity_hosts_tank COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/parity/check.py hosts tank)
 
+# per-atom state: migration between ranks and restart files
+foreach(host lammps liggghts)
+  add_test(NAME state_migrate_${host} COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/state/check.py migrate ${host})
+  add_test(NAME state_restart_${host} COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/state/check.py restart ${host})
+endforeach()
+
 # regression: the quick variants against the tolerances in tools/validate
 add_test(NAME regression_hydrostatic_quick
          COMMAND ${PY} ${CMAKE_SOURCE_DIR}/tools/validate hydrostatic --quick)
@@ -33,6 +39,7 @@ add_test(NAME errors COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/errors/check.py)
 
 set_tests_properties(parity_ranks_lammps parity_ranks_liggghts parity_hosts
   parity_ranks_tank_lammps parity_ranks_tank_liggghts parity_hosts_tank
+  state_migrate_lammps state_migrate_liggghts state_restart_lammps state_restart_liggghts
   regression_hydrostatic_quick regression_dam_break_ko_quick
   regression_dam_break_ko_quick_liggghts_np2 regression_hydrostatic_quick_liggghts_np2 errors
   PROPERTIES ENVIRONMENT "${MPSDEM_ENV}" TIMEOUT 900)

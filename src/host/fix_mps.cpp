@@ -36,11 +36,11 @@ FixMPS::FixMPS(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
   time_integrate = 1;
   vector_flag = 1;
   size_vector = VEC_SIZE;
-  global_freq = every_;
+  global_freq = 1;   // the values of the last MPS step stay valid in between
   extvector = 0;
   peratom_flag = 1;
   size_peratom_cols = PERATOM_COLUMNS;
-  peratom_freq = every_;
+  peratom_freq = 1;
   restart_peratom = 1;
   comm_forward = 6;   // largest forward: correction shift + velocity
 

@@ -1,0 +1,93 @@
+#!/usr/bin/python3
+"""Per-atom state of fix mps: it migrates with its atoms between ranks, and it
+survives write_restart / read_restart.
+
+  check.py migrate HOST     2 ranks, walls carried across the rank boundary
+  check.py restart HOST     restart round trip
+"""
+import os
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "tools"))
+import mpsdem_run as R  # noqa: E402
+
+
+def dumps(path):
+    with open(path) as f:
+        blocks = f.read().split("ITEM: TIMESTEP")[1:]
+    out = {}
+    for b in blocks:
+        lines = b.strip().split("\n")
+        step = int(lines[0])
+        k = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
+        head = lines[k].split()[2:]
+        out[step] = {int(float(l.split()[0])): dict(zip(head, map(float, l.split())))
+                     for l in lines[k + 1:] if l.strip()}
+    return out
+
+
+def launch(host, np, infile, work, nvalues):
+    fmt = '"' + " ".join(["%d"] + ["%.16g"] * nvalues) + '"'
+    with open(os.path.join(work, "dump_format.in"), "w") as f:
+        f.write(f"dump_modify d format {'line ' if host == 'lammps' else ''}{fmt}\n")
+    cmd = R.mpirun_prefix(np) + [R.launcher(host), "-in", os.path.join(HERE, infile),
+                                 "-log", "log." + infile, "-screen", "none"]
+    proc = subprocess.run(cmd, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if proc.returncode != 0:
+        print(proc.stdout[-3000:])
+        log = os.path.join(work, "log." + infile)
+        if os.path.exists(log):
+            with open(log) as f:
+                print(f.read()[-3000:])
+        sys.exit(f"FAIL: {infile} on {host} did not run")
+
+
+def migrate(host, work):
+    launch(host, 2, "in.migrate", work, 2)
+    d = dumps(os.path.join(work, "state.dump"))
+    before, after = d[10], d[19]   # MPS step at 10; at 19 the state is still that of step 10
+    # 2 ranks split the x-periodic box [0, 0.48] at 0.24: crossing 0.24 or the
+    # periodic boundary means the atom changed owner (LIGGGHTS has no 'proc' to dump)
+    def side(x):
+        return 0 if x % 0.48 < 0.24 else 1
+    crossed = [i for i in before if side(before[i]["x"]) != side(after[i]["x"])]
+    pressured = [i for i in crossed if before[i]["f_water[1]"] != 0.0]
+    assert len(pressured) >= 5, f"only {len(pressured)} atoms with pressure changed rank"
+    moved = crossed
+    bad = [i for i in before if before[i]["f_water[1]"] != after[i]["f_water[1]"]]
+    print(f"{host}: {len(moved)} atoms changed rank between steps 10 and 19 "
+          f"({len(pressured)} of them with pressure); {len(bad)} lost or changed their state")
+    if bad:
+        sys.exit("FAIL: per-atom state did not follow its atom")
+
+
+def restart(host, work):
+    launch(host, 1, "in.restart1", work, 4)
+    launch(host, 1, "in.restart2", work, 4)
+    before = dumps(os.path.join(work, "before.dump"))
+    after = dumps(os.path.join(work, "after.dump"))
+    b, a = before[max(before)], after[max(after)]
+    assert set(a) == set(b)
+    nonzero = sum(1 for i in b if b[i]["f_water[1]"] != 0.0)
+    assert nonzero > 100, "no pressure to compare"
+    bad = [i for i in b for k in ("f_water[1]", "f_water[2]", "f_water[3]") if b[i][k] != a[i][k]]
+    print(f"{host}: restart kept pressure, density and surface flag of {len(b)} atoms "
+          f"({nonzero} with pressure); {len(bad)} differ")
+    if bad:
+        sys.exit("FAIL: restart lost the per-atom state")
+
+
+def main():
+    mode, host = sys.argv[1], sys.argv[2]
+    with tempfile.TemporaryDirectory() as work:
+        subprocess.run(["/usr/bin/python3", os.path.join(HERE, "..", "parity", "make_data.py"),
+                        "channel", os.path.join(work, "parity.data")], check=True)
+        (migrate if mode == "migrate" else restart)(host, work)
+    print("1 passed, 0 failed")
+
+
+if __name__ == "__main__":
+    main()
