@@ -189,6 +189,11 @@ void FixMPS::parse_arguments(int narg, char **arg)
       cfg_.rtol = mpsdem::parse_double(error, key, arg[iarg + 1]);
       if (cfg_.rtol <= 0.0 || cfg_.rtol >= 1.0) error->all(FLERR, "fix mps: rtol must lie in (0,1)");
       iarg += 2;
+    } else if (std::strcmp(key, "pc_reuse") == 0) {
+      need(1);
+      cfg_.pc_reuse = mpsdem::parse_int(error, key, arg[iarg + 1]);
+      if (cfg_.pc_reuse < 0) error->all(FLERR, "fix mps: pc_reuse must be >= 0 (0 = rebuild every step)");
+      iarg += 2;
     } else if (std::strcmp(key, "max_iter") == 0) {
       need(1);
       cfg_.max_iterations = mpsdem::parse_int(error, key, arg[iarg + 1]);
@@ -197,7 +202,7 @@ void FixMPS::parse_arguments(int narg, char **arg)
     } else {
       error->all(FLERR, format("fix mps: unknown keyword '%s'; see doc/fix_mps.rst for the "
                                "keywords (l0 re kernel scheme rho nu gravity beta surface_aux "
-                               "negative_pressure constants wall dummy every courant rtol max_iter -mps_*)", key).c_str());
+                               "negative_pressure constants wall dummy every courant rtol max_iter pc_reuse -mps_*)", key).c_str());
     }
   }
   if (!have_l0) error->all(FLERR, "fix mps: keyword 'l0' (initial particle spacing) is required");
@@ -288,6 +293,29 @@ void FixMPS::setup(int)
   }
   fluid_count_ = static_cast<long>(group->count(igroup));
   dt_mps_ = every_ * update->dt;
+  projection_->reset_times();
+}
+
+// Time per phase of the MPS step over the run (max over ranks), in the style of
+// the host's own timing breakdown; tools/bench reads this line.
+void FixMPS::post_run()
+{
+  const mps::PhaseTimes &t = projection_->times();
+  double mine[mps::PhaseTimes::COUNT], worst[mps::PhaseTimes::COUNT];
+  for (int k = 0; k < mps::PhaseTimes::COUNT; ++k) mine[k] = t.seconds[k];
+  MPI_Allreduce(mine, worst, mps::PhaseTimes::COUNT, MPI_DOUBLE, MPI_MAX, world);
+  if (comm->me != 0 || t.steps == 0) return;
+  std::string line = "fix mps timing (s, max over ranks):";
+  double total = 0.0;
+  for (int k = 0; k < mps::PhaseTimes::COUNT; ++k) {
+    line += format(" %s %.4g", mps::PhaseTimes::name(k), worst[k]);
+    total += worst[k];
+  }
+  line += format(" | total %.4g | MPS steps %ld | fluid %ld | mean PPE iterations %.2f | %s/%s\n",
+                 total, t.steps, last_.n_fluid, double(t.iterations) / t.steps,
+                 projection_->solver().ksp_type().c_str(), projection_->solver().pc_type().c_str());
+  if (screen) fputs(line.c_str(), screen);
+  if (logfile) fputs(line.c_str(), logfile);
 }
 
 void FixMPS::reset_dt()

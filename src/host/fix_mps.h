@@ -21,6 +21,7 @@ class FixMPS : public Fix, public mps::Exchange {
   void initial_integrate(int) override;
   void post_force(int) override;
   void reset_dt() override;
+  void post_run() override;
 
   double compute_vector(int) override;
 

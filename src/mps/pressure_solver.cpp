@@ -25,8 +25,9 @@ static void check(PetscErrorCode ierr, const char *what)
               "); rerun with -mps_ksp_view or another -mps_pc_type to diagnose");
 }
 
-PressureSolver::PressureSolver(MPI_Comm comm, double rtol, int max_iterations)
-    : comm_(comm), rtol_(rtol), max_iterations_(max_iterations), impl_(new Impl)
+PressureSolver::PressureSolver(MPI_Comm comm, double rtol, int max_iterations, int reuse_steps)
+    : comm_(comm), rtol_(rtol), max_iterations_(max_iterations), reuse_steps_(reuse_steps),
+      impl_(new Impl)
 {
   create_ksp();
 }
@@ -100,6 +101,7 @@ SolveReport PressureSolver::solve(const SparseRows &rows, std::vector<double> &p
   MPI_Allreduce(&changed, &any_changed, 1, MPI_INT, MPI_MAX, comm_);
   if (any_changed) {
     create_ksp();
+    solves_since_setup_ = 0;
     if (impl_->b) VecDestroy(&impl_->b);
     if (impl_->x) VecDestroy(&impl_->x);
     check(MatCreateVecs(A, &impl_->x, &impl_->b), "MatCreateVecs");
@@ -115,6 +117,13 @@ SolveReport PressureSolver::solve(const SparseRows &rows, std::vector<double> &p
   check(VecRestoreArray(impl_->b, &bp), "VecRestoreArray");
   check(VecRestoreArray(impl_->x, &xp), "VecRestoreArray");
 
+  // keep the preconditioner (AMG hierarchy) of an earlier matrix while it
+  // still works: HOSTS.md measured this halves the cost at +1 iteration
+  const bool rebuild = solves_since_setup_ == 0 || solves_since_setup_ >= reuse_steps_ ||
+                       last_iterations_ > iterations_after_setup_ + 2 + iterations_after_setup_ / 2;
+  check(KSPSetReusePreconditioner(impl_->ksp, rebuild ? PETSC_FALSE : PETSC_TRUE),
+        "KSPSetReusePreconditioner");
+  if (rebuild) solves_since_setup_ = 0;
   check(KSPSetOperators(impl_->ksp, A, A), "KSPSetOperators");
   check(KSPSolve(impl_->ksp, impl_->b, impl_->x), "KSPSolve");
 
@@ -130,6 +139,9 @@ SolveReport PressureSolver::solve(const SparseRows &rows, std::vector<double> &p
   report.reason_name = KSPConvergedReasons[reason];
   report.iterations = static_cast<int>(its);
   report.residual = bnorm > 0.0 ? rnorm / bnorm : rnorm;
+  if (solves_since_setup_ == 0) iterations_after_setup_ = report.iterations;
+  last_iterations_ = report.iterations;
+  ++solves_since_setup_;
   if (reason < 0) {
     // diagnostics for the error message: a nonsymmetric matrix means
     // inconsistent neighbour lists across ranks; a tiny diagonal, a

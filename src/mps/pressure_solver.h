@@ -36,7 +36,10 @@ class PressureSolver {
  public:
   // CG with algebraic multigrid by default (the standard-MPS matrix is SPD);
   // -mps_ksp_type / -mps_pc_type override both.
-  PressureSolver(MPI_Comm comm, double rtol, int max_iterations);
+  // reuse_steps: keep the preconditioner for up to this many solves (0 = rebuild
+  // every solve); it is rebuilt earlier when the iterations grow or the layout
+  // changes.
+  PressureSolver(MPI_Comm comm, double rtol, int max_iterations, int reuse_steps = 0);
   ~PressureSolver();
   PressureSolver(const PressureSolver &) = delete;
   PressureSolver &operator=(const PressureSolver &) = delete;
@@ -53,6 +56,10 @@ class PressureSolver {
   MPI_Comm comm_;
   double rtol_;
   int max_iterations_;
+  int reuse_steps_;
+  int solves_since_setup_ = 0;
+  int iterations_after_setup_ = 0;
+  int last_iterations_ = 0;
   struct Impl;
   Impl *impl_;
 };

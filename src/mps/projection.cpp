@@ -8,10 +8,35 @@
 
 namespace mps {
 
+const char *PhaseTimes::name(int phase)
+{
+  static const char *names[COUNT] = {"explicit", "neighbours", "density", "assembly", "solve",
+                                     "correction"};
+  return names[phase];
+}
+
+namespace {
+// adds the time since the last call to one phase
+class PhaseClock {
+ public:
+  explicit PhaseClock(PhaseTimes &t) : t_(t), last_(MPI_Wtime()) {}
+  void lap(int phase)
+  {
+    const double now = MPI_Wtime();
+    t_.seconds[phase] += now - last_;
+    last_ = now;
+  }
+
+ private:
+  PhaseTimes &t_;
+  double last_;
+};
+}  // namespace
+
 Projection::Projection(const FluidConfig &config, MPI_Comm world)
     : cfg_(config), world_(world), kernel_(config.kernel, config.re),
       ops_(calibrate_lattice(config.dimension, config.l0, kernel_)),
-      solver_(new PressureSolver(world, config.rtol, config.max_iterations))
+      solver_(new PressureSolver(world, config.rtol, config.max_iterations, config.pc_reuse))
 {
 }
 
@@ -23,6 +48,7 @@ void Projection::mark_included(const ParticleView &p)
 
 void Projection::explicit_stage(ParticleView &p, Exchange &exchange, double dt)
 {
+  PhaseClock clock(times_);
   const double *g = cfg_.gravity;
   std::vector<double> accel(3 * p.nlocal, 0.0);
   if (cfg_.nu > 0.0) {
@@ -30,6 +56,7 @@ void Projection::explicit_stage(ParticleView &p, Exchange &exchange, double dt)
     mark_included(p);
     exchange.forward({}, {p.v});
     build_neighbours(p.x, p.nlocal, p.nall, cfg_.dimension, kernel_, include_.data(), list_);
+    clock.lap(PhaseTimes::NEIGHBOURS);
     for (int i = 0; i < p.nlocal; ++i) {
       if (p.kind[i] != KIND_FLUID) continue;
       double lap[3];
@@ -45,14 +72,17 @@ void Projection::explicit_stage(ParticleView &p, Exchange &exchange, double dt)
       p.x[i][d] += dt * p.v[i][d];
     }
   }
+  clock.lap(PhaseTimes::EXPLICIT);
 }
 
 StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, double dt)
 {
   const int nlocal = p.nlocal, nall = p.nall, dim = cfg_.dimension;
   const double n0 = lattice().n0;
+  PhaseClock clock(times_);
   mark_included(p);
   build_neighbours(p.x, nlocal, nall, dim, kernel_, include_.data(), list_);
+  clock.lap(PhaseTimes::NEIGHBOURS);
 
   // number density at x* and free-surface flags (eqs. 1.2, 1.6, 1.7)
   long local_rows = 0, local_surface = 0, local_fluid = 0;
@@ -69,6 +99,8 @@ StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, dou
       ++local_surface;
     }
   }
+
+  clock.lap(PhaseTimes::DENSITY);
 
   // global row ids; ghosts learn theirs by forward communication
   long first = 0;
@@ -123,8 +155,12 @@ StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, dou
     solution_[row] = p.pressure[i];
   }
 
+  clock.lap(PhaseTimes::ASSEMBLY);
   StepReport report;
   report.solve = solver_->solve(rows_, solution_);
+  clock.lap(PhaseTimes::SOLVE);
+  ++times_.steps;
+  times_.iterations += report.solve.iterations;
   if (!report.solve.converged()) {
     char msg[512];
     std::snprintf(msg, sizeof msg,
@@ -182,6 +218,7 @@ StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, dou
   report.n_surface = total[0];
   report.n_fluid = total[1];
   report.n_rows = total[2];
+  clock.lap(PhaseTimes::CORRECTION);
   return report;
 }
 

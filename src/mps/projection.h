@@ -36,6 +36,7 @@ struct FluidConfig {
   bool calibrated = true;
   double rtol = 1e-6;        // KSP relative tolerance (HOSTS.md: 1e-6 with the previous pressure as guess)
   int max_iterations = 2000;
+  int pc_reuse = 10;         // solves that may share one preconditioner setup
 };
 
 // Host arrays, refreshed before each call (the host may reallocate them).
@@ -56,6 +57,15 @@ class Exchange {
                        const std::vector<double **> &vectors) = 0;
 };
 
+// Wall time spent in each phase since the last reset (seconds, this rank).
+struct PhaseTimes {
+  enum Phase { EXPLICIT, NEIGHBOURS, DENSITY, ASSEMBLY, SOLVE, CORRECTION, COUNT };
+  double seconds[COUNT] = {0, 0, 0, 0, 0, 0};
+  long steps = 0;
+  long iterations = 0;
+  static const char *name(int phase);
+};
+
 struct StepReport {
   SolveReport solve;
   double max_courant = 0.0;
@@ -73,6 +83,8 @@ class Projection {
   const LatticeConstants &lattice() const { return ops_.lattice(); }
   const Kernel &kernel() const { return kernel_; }
   PressureSolver &solver() { return *solver_; }
+  const PhaseTimes &times() const { return times_; }
+  void reset_times() { times_ = PhaseTimes(); }
 
   // u* = u + dt (g + nu lap u),  x* = x + dt u*  for local fluid particles.
   void explicit_stage(ParticleView &p, Exchange &exchange, double dt);
@@ -97,6 +109,7 @@ class Projection {
   std::vector<int> row_of_;          // local particle -> local row
   SparseRows rows_;
   std::vector<double> solution_;
+  PhaseTimes times_;
 };
 
 }  // namespace mps
