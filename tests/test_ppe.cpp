@@ -169,3 +169,46 @@ TEST(PPE, CompressionGivesPositivePressureAndExpansion)
   EXPECT_GT(p[centre], 0.0);
   EXPECT_GT(s.x()[n - 1][0] - s.x()[0][0], spread_before);
 }
+
+// collision model (doc/theory.md): an approaching close pair leaves with e
+// times its approach speed, tangential velocity and momentum unchanged; a
+// separating pair is left alone
+TEST(Collision, RestitutionAndMomentum)
+{
+  const double l0 = 0.01;
+  for (double sign : {1.0, -1.0}) {
+    ParticleSet s;
+    s.add(0.0, 0.0, 0.0);
+    s.add(0.4 * l0, 0.0, 0.0);
+    std::vector<int> kind(2, KIND_FLUID);
+    FluidConfig cfg;
+    cfg.l0 = l0;
+    cfg.re = 2.1 * l0;
+    cfg.collision_distance = 0.5;
+    cfg.restitution = 0.2;
+    Projection proj(cfg, MPI_COMM_WORLD);
+    std::vector<double> v = {sign * 1.0, 0.3, 0.0, -sign * 1.0, 0.3, 0.0};
+    std::vector<double *> vrows = {&v[0], &v[3]};
+    std::vector<double> p(2, 0.0), dens(2), surf(2);
+    ParticleView view;
+    view.nlocal = view.nall = 2;
+    view.x = s.x();
+    view.v = vrows.data();
+    view.kind = kind.data();
+    view.pressure = p.data();
+    view.density = dens.data();
+    view.surface = surf.data();
+    NoGhosts none;
+    proj.projection_stage(view, none, 1e-4);
+    // an isolated pair is free surface: no pressure, only the collision acts
+    EXPECT_EQ(p[0], 0.0);
+    EXPECT_NEAR(v[0] + v[3], 0.0, 1e-14);   // momentum
+    EXPECT_NEAR(v[1], 0.3, 1e-14);          // tangential
+    EXPECT_NEAR(v[4], 0.3, 1e-14);
+    if (sign > 0) {
+      EXPECT_NEAR(v[3] - v[0], 0.2 * 2.0, 1e-12);   // separating at e * approach
+    } else {
+      EXPECT_NEAR(v[3] - v[0], 2.0, 1e-12);   // already separating: untouched
+    }
+  }
+}

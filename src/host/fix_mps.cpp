@@ -189,6 +189,16 @@ void FixMPS::parse_arguments(int narg, char **arg)
       cfg_.rtol = mpsdem::parse_double(error, key, arg[iarg + 1]);
       if (cfg_.rtol <= 0.0 || cfg_.rtol >= 1.0) error->all(FLERR, "fix mps: rtol must lie in (0,1)");
       iarg += 2;
+    } else if (std::strcmp(key, "collision") == 0) {
+      need(2);
+      cfg_.collision_distance = mpsdem::parse_double(error, key, arg[iarg + 1]);
+      cfg_.restitution = mpsdem::parse_double(error, key, arg[iarg + 2]);
+      if (cfg_.collision_distance < 0.0 || cfg_.collision_distance >= 1.0)
+        error->all(FLERR, "fix mps: collision distance must lie in [0, 1) (in l0; 0 = off), "
+                          "e.g. collision 0.5 0.2");
+      if (cfg_.restitution < 0.0 || cfg_.restitution > 1.0)
+        error->all(FLERR, "fix mps: collision restitution must lie in [0, 1]");
+      iarg += 3;
     } else if (std::strcmp(key, "pc_reuse") == 0) {
       need(1);
       cfg_.pc_reuse = mpsdem::parse_int(error, key, arg[iarg + 1]);
@@ -202,7 +212,7 @@ void FixMPS::parse_arguments(int narg, char **arg)
     } else {
       error->all(FLERR, format("fix mps: unknown keyword '%s'; see doc/fix_mps.rst for the "
                                "keywords (l0 re kernel scheme rho nu gravity beta surface_aux "
-                               "negative_pressure constants wall dummy every courant rtol max_iter pc_reuse -mps_*)", key).c_str());
+                               "negative_pressure constants wall dummy every courant rtol max_iter pc_reuse collision -mps_*)", key).c_str());
     }
   }
   if (!have_l0) error->all(FLERR, "fix mps: keyword 'l0' (initial particle spacing) is required");

@@ -75,6 +75,49 @@ void Projection::explicit_stage(ParticleView &p, Exchange &exchange, double dt)
   clock.lap(PhaseTimes::EXPLICIT);
 }
 
+// Collision model of practical MPS codes (Koshizuka's MPS; Lee et al. 2011,
+// CMAME 200:1113, "collision"): a fluid particle closer than
+// collision_distance * l0 to a neighbour it approaches loses the approaching
+// normal velocity up to the restitution e.  Fluid pairs share the impulse
+// equally (momentum conserved); walls and dummies do not move:
+//   du_i = (1 + e) m_j/(m_i + m_j) (u_ij . e_ij) e_ij,  u_ij . e_ij < 0
+// Applied to u* and x* before the number density (doc/theory.md).
+void Projection::collide(ParticleView &p, Exchange &exchange, double dt)
+{
+  exchange.forward({}, {p.v});   // ghosts need u*, not u^k
+  const double limit = cfg_.collision_distance * cfg_.l0;
+  const double e = cfg_.restitution;
+  const int dim = cfg_.dimension;
+  shift_buf_.assign(3 * p.nall, 0.0);
+  shift_rows_.resize(p.nall);
+  for (int i = 0; i < p.nall; ++i) shift_rows_[i] = &shift_buf_[3 * i];
+  std::vector<double> dv(3 * p.nlocal, 0.0);
+  for (int i = 0; i < p.nlocal; ++i) {
+    if (p.kind[i] != KIND_FLUID) continue;
+    for (int k = list_.start[i]; k < list_.start[i + 1]; ++k) {
+      if (list_.dist[k] >= limit) continue;
+      const int j = list_.index[k];
+      const double *d = &list_.dx[3 * k];
+      const double r = list_.dist[k];
+      double approach = 0.0;   // (u_j - u_i) . e_ij
+      for (int c = 0; c < dim; ++c) approach += (p.v[j][c] - p.v[i][c]) * d[c] / r;
+      if (approach >= 0.0) continue;
+      const double share = p.kind[j] == KIND_FLUID ? 0.5 : 1.0;
+      for (int c = 0; c < dim; ++c) dv[3 * i + c] += (1.0 + e) * share * approach * d[c] / r;
+    }
+  }
+  for (int i = 0; i < p.nlocal; ++i)
+    for (int c = 0; c < dim; ++c) {
+      p.v[i][c] += dv[3 * i + c];
+      shift_buf_[3 * i + c] = dt * dv[3 * i + c];
+      p.x[i][c] += dt * dv[3 * i + c];
+    }
+  exchange.forward({}, {shift_rows_.data(), p.v});
+  for (int i = p.nlocal; i < p.nall; ++i)
+    if (p.kind[i] == KIND_FLUID)
+      for (int c = 0; c < dim; ++c) p.x[i][c] += shift_buf_[3 * i + c];
+}
+
 StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, double dt)
 {
   const int nlocal = p.nlocal, nall = p.nall, dim = cfg_.dimension;
@@ -83,6 +126,11 @@ StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, dou
   mark_included(p);
   build_neighbours(p.x, nlocal, nall, dim, kernel_, include_.data(), list_);
   clock.lap(PhaseTimes::NEIGHBOURS);
+  if (cfg_.collision_distance > 0.0) {
+    collide(p, exchange, dt);
+    build_neighbours(p.x, nlocal, nall, dim, kernel_, include_.data(), list_);
+    clock.lap(PhaseTimes::CORRECTION);
+  }
 
   // number density at x* and free-surface flags (eqs. 1.2, 1.6, 1.7)
   long local_rows = 0, local_surface = 0, local_fluid = 0;

@@ -37,6 +37,8 @@ struct FluidConfig {
   double rtol = 1e-6;        // KSP relative tolerance (HOSTS.md: 1e-6 with the previous pressure as guess)
   int max_iterations = 2000;
   int pc_reuse = 10;         // solves that may share one preconditioner setup
+  double collision_distance = 0.0;   // collision model (in l0), 0 = off
+  double restitution = 0.2;
 };
 
 // Host arrays, refreshed before each call (the host may reallocate them).
@@ -95,6 +97,7 @@ class Projection {
 
  private:
   void mark_included(const ParticleView &p);
+  void collide(ParticleView &p, Exchange &exchange, double dt);
 
   FluidConfig cfg_;
   MPI_Comm world_;
