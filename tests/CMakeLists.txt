@@ -31,8 +31,13 @@ add_test(NAME regression_dam_break_ko_quick
          COMMAND ${PY} ${CMAKE_SOURCE_DIR}/tools/validate dam_break_ko --quick)
 add_test(NAME regression_dam_break_ko_quick_liggghts_np2
          COMMAND ${PY} ${CMAKE_SOURCE_DIR}/tools/validate dam_break_ko --quick --host liggghts --np 2)
+add_test(NAME regression_hydrostatic_3d_quick
+         COMMAND ${PY} ${CMAKE_SOURCE_DIR}/tools/validate hydrostatic_3d --quick --np 2)
 add_test(NAME regression_hydrostatic_quick_liggghts_np2
          COMMAND ${PY} ${CMAKE_SOURCE_DIR}/tools/validate hydrostatic --quick --host liggghts --np 2)
+
+# launchers: -h lists the styles; the styles survive 'clear'
+add_test(NAME launchers COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/launchers/check.py)
 
 # bad input: message and non-zero exit
 add_test(NAME errors COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/errors/check.py)
@@ -42,6 +47,7 @@ set_tests_properties(parity_ranks_lammps parity_ranks_liggghts parity_hosts
   state_migrate_lammps state_migrate_liggghts state_restart_lammps state_restart_liggghts
   regression_hydrostatic_quick regression_dam_break_ko_quick
   regression_dam_break_ko_quick_liggghts_np2 regression_hydrostatic_quick_liggghts_np2 errors
+  regression_hydrostatic_3d_quick launchers
   PROPERTIES ENVIRONMENT "${MPSDEM_ENV}" TIMEOUT 900)
 # the regression runs write into examples/<case>/out/<tag>: distinct tags, no clash
 

@@ -128,8 +128,9 @@ StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, dou
   clock.lap(PhaseTimes::NEIGHBOURS);
   if (cfg_.collision_distance > 0.0) {
     collide(p, exchange, dt);
-    build_neighbours(p.x, nlocal, nall, dim, kernel_, include_.data(), list_);
     clock.lap(PhaseTimes::CORRECTION);
+    build_neighbours(p.x, nlocal, nall, dim, kernel_, include_.data(), list_);
+    clock.lap(PhaseTimes::NEIGHBOURS);
   }
 
   // number density at x* and free-surface flags (eqs. 1.2, 1.6, 1.7)
