@@ -25,4 +25,11 @@ struct NeighbourList {
 void build_neighbours(double **x, int nlocal, int nall, int dimension,
                       const Kernel &kernel, const int *include, NeighbourList &list);
 
+// Recomputes r_ij, w_ij and dx of the pairs already in the list after small
+// displacements (the collision model's): no re-binning.  Pairs that left the
+// support get w = 0; pairs that entered it are missed, which costs nothing
+// because w vanishes at re for both kernels.
+void refresh_neighbours(double **x, int nlocal, int dimension, const Kernel &kernel,
+                        NeighbourList &list);
+
 }  // namespace mps

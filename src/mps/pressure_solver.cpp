@@ -14,6 +14,7 @@ struct PressureSolver::Impl {
   Mat A = nullptr;
   Vec b = nullptr, x = nullptr;
   int rows = -1;
+  std::vector<PetscInt> columns;
 };
 
 static void check(PetscErrorCode ierr, const char *what)
@@ -61,6 +62,7 @@ PressureSolver::~PressureSolver()
 
 SolveReport PressureSolver::solve(const SparseRows &rows, std::vector<double> &p)
 {
+  const double t_start = MPI_Wtime();
   const int n = rows.rows();
   const long lo = rows.first_row, hi = rows.first_row + n;
 
@@ -85,12 +87,12 @@ SolveReport PressureSolver::solve(const SparseRows &rows, std::vector<double> &p
   check(MatSeqAIJSetPreallocation(A, 0, d_nnz.data()), "MatSeqAIJSetPreallocation");
   check(MatMPIAIJSetPreallocation(A, 0, d_nnz.data(), 0, o_nnz.data()),
         "MatMPIAIJSetPreallocation");
+  impl_->columns.assign(rows.column.begin(), rows.column.end());   // PetscInt ids
   for (int i = 0; i < n; ++i) {
     const PetscInt row = lo + i;
     const int len = rows.start[i + 1] - rows.start[i];
-    std::vector<PetscInt> cols(rows.column.begin() + rows.start[i],
-                               rows.column.begin() + rows.start[i + 1]);
-    check(MatSetValues(A, 1, &row, len, cols.data(), &rows.value[rows.start[i]], ADD_VALUES),
+    check(MatSetValues(A, 1, &row, len, &impl_->columns[rows.start[i]], &rows.value[rows.start[i]],
+                       ADD_VALUES),
           "MatSetValues");
   }
   check(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
@@ -117,6 +119,7 @@ SolveReport PressureSolver::solve(const SparseRows &rows, std::vector<double> &p
   check(VecRestoreArray(impl_->b, &bp), "VecRestoreArray");
   check(VecRestoreArray(impl_->x, &xp), "VecRestoreArray");
 
+  const double t_assembled = MPI_Wtime();
   // keep the preconditioner (AMG hierarchy) of an earlier matrix while it
   // still works: HOSTS.md measured this halves the cost at +1 iteration
   const bool rebuild = solves_since_setup_ == 0 || solves_since_setup_ >= reuse_steps_ ||
@@ -128,6 +131,8 @@ SolveReport PressureSolver::solve(const SparseRows &rows, std::vector<double> &p
   check(KSPSolve(impl_->ksp, impl_->b, impl_->x), "KSPSolve");
 
   SolveReport report;
+  report.assembly_seconds = t_assembled - t_start;
+  report.solve_seconds = MPI_Wtime() - t_assembled;
   KSPConvergedReason reason;
   PetscInt its;
   PetscReal rnorm, bnorm;

@@ -29,6 +29,8 @@ struct SolveReport {
   int reason = 0;          // PETSc KSPConvergedReason
   std::string reason_name;
   std::string diagnostics;   // filled when the solve failed
+  double assembly_seconds = 0.0;   // building the PETSc matrix and vectors
+  double solve_seconds = 0.0;      // preconditioner setup and iterations
   bool converged() const { return reason > 0; }
 };
 

@@ -26,6 +26,7 @@ class PhaseClock {
     t_.seconds[phase] += now - last_;
     last_ = now;
   }
+  void skip() { last_ = MPI_Wtime(); }
 
  private:
   PhaseTimes &t_;
@@ -129,7 +130,7 @@ StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, dou
   if (cfg_.collision_distance > 0.0) {
     collide(p, exchange, dt);
     clock.lap(PhaseTimes::CORRECTION);
-    build_neighbours(p.x, nlocal, nall, dim, kernel_, include_.data(), list_);
+    refresh_neighbours(p.x, nlocal, dim, kernel_, list_);
     clock.lap(PhaseTimes::NEIGHBOURS);
   }
 
@@ -207,7 +208,9 @@ StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, dou
   clock.lap(PhaseTimes::ASSEMBLY);
   StepReport report;
   report.solve = solver_->solve(rows_, solution_);
-  clock.lap(PhaseTimes::SOLVE);
+  clock.skip();   // the solver timed its own two parts
+  times_.seconds[PhaseTimes::ASSEMBLY] += report.solve.assembly_seconds;
+  times_.seconds[PhaseTimes::SOLVE] += report.solve.solve_seconds;
   ++times_.steps;
   times_.iterations += report.solve.iterations;
   if (!report.solve.converged()) {
