@@ -16,6 +16,27 @@ class NoGhosts : public Exchange {
   void forward(const std::vector<double *> &, const std::vector<double **> &) override {}
 };
 
+// the per-particle fields a ParticleView points to, for one rank, no ghosts
+struct Fields {
+  std::vector<double> v, p, density, surface;
+  std::vector<double *> vrows;
+  ParticleView view;
+
+  Fields(ParticleSet &s, const std::vector<int> &kind, std::vector<double> velocity = {})
+      : v(velocity.empty() ? std::vector<double>(3 * s.n, 0.0) : velocity), p(s.n, 0.0),
+        density(s.n, 0.0), surface(s.n, 0.0), vrows(s.n)
+  {
+    for (int i = 0; i < s.n; ++i) vrows[i] = &v[3 * i];
+    view.nlocal = view.nall = s.n;
+    view.x = s.x();
+    view.v = vrows.data();
+    view.kind = kind.data();
+    view.pressure = p.data();
+    view.density = density.data();
+    view.surface = surface.data();
+  }
+};
+
 // Gaussian elimination with partial pivoting
 std::vector<double> dense_solve(std::vector<std::vector<double>> A, std::vector<double> b)
 {
@@ -70,20 +91,11 @@ TEST(PPE, MatchesDenseReferenceSolve)
   cfg.rtol = 1e-12;
   Projection proj(cfg, MPI_COMM_WORLD);
 
-  std::vector<double> v(3 * n, 0.0), p(n, 0.0), dens(n, 0.0), surf(n, 0.0);
-  std::vector<double *> vrows(n);
-  for (int i = 0; i < n; ++i) vrows[i] = &v[3 * i];
   ParticleSet before = s;
-  ParticleView view;
-  view.nlocal = view.nall = n;
-  view.x = s.x();
-  view.v = vrows.data();
-  view.kind = kind.data();
-  view.pressure = p.data();
-  view.density = dens.data();
-  view.surface = surf.data();
+  Fields f(s, kind);
   NoGhosts none;
-  proj.projection_stage(view, none, dt);
+  proj.projection_stage(f.view, none, dt);
+  const std::vector<double> &p = f.p, &dens = f.density, &surf = f.surface;
 
   // independent reference at the positions the solver saw
   double **x = before.x();
@@ -150,20 +162,11 @@ TEST(PPE, CompressionGivesPositivePressureAndExpansion)
   cfg.re = 2.1 * l0;
   cfg.clip_negative = false;
   Projection proj(cfg, MPI_COMM_WORLD);
-  std::vector<double> v(3 * n, 0.0), p(n, 0.0), dens(n), surf(n);
-  std::vector<double *> vrows(n);
-  for (int i = 0; i < n; ++i) vrows[i] = &v[3 * i];
-  ParticleView view;
-  view.nlocal = view.nall = n;
-  view.x = s.x();
-  view.v = vrows.data();
-  view.kind = kind.data();
-  view.pressure = p.data();
-  view.density = dens.data();
-  view.surface = surf.data();
+  Fields f(s, kind);
   NoGhosts none;
   const double spread_before = s.x()[n - 1][0] - s.x()[0][0];
-  StepReport rep = proj.projection_stage(view, none, 1e-3);
+  StepReport rep = proj.projection_stage(f.view, none, 1e-3);
+  const std::vector<double> &p = f.p;
   EXPECT_TRUE(rep.solve.converged());
   const int centre = 6 * 12 + 6;
   EXPECT_GT(p[centre], 0.0);
@@ -187,19 +190,10 @@ TEST(Collision, RestitutionAndMomentum)
     cfg.collision_distance = 0.5;
     cfg.restitution = 0.2;
     Projection proj(cfg, MPI_COMM_WORLD);
-    std::vector<double> v = {sign * 1.0, 0.3, 0.0, -sign * 1.0, 0.3, 0.0};
-    std::vector<double *> vrows = {&v[0], &v[3]};
-    std::vector<double> p(2, 0.0), dens(2), surf(2);
-    ParticleView view;
-    view.nlocal = view.nall = 2;
-    view.x = s.x();
-    view.v = vrows.data();
-    view.kind = kind.data();
-    view.pressure = p.data();
-    view.density = dens.data();
-    view.surface = surf.data();
+    Fields f(s, kind, {sign * 1.0, 0.3, 0.0, -sign * 1.0, 0.3, 0.0});
     NoGhosts none;
-    proj.projection_stage(view, none, 1e-4);
+    proj.projection_stage(f.view, none, 1e-4);
+    const std::vector<double> &v = f.v, &p = f.p;
     // an isolated pair is free surface: no pressure, only the collision acts
     EXPECT_EQ(p[0], 0.0);
     EXPECT_NEAR(v[0] + v[3], 0.0, 1e-14);   // momentum
