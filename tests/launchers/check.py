@@ -59,7 +59,7 @@ def main():
         with open(path, "w") as f:
             f.write(SCRIPT)
         for host in ("lammps", "liggghts"):
-            out = subprocess.run([R.launcher(host), "-h"], stdout=subprocess.PIPE,
+            out = subprocess.run([R.launcher(host), "-h"], cwd=work, stdout=subprocess.PIPE,
                                  stderr=subprocess.STDOUT, text=True, errors="replace").stdout
             missing = [s for s in STYLES if s not in out]
             print(f"{'ok  ' if not missing else 'FAIL'} {host} -h lists the styles"
