@@ -206,3 +206,55 @@ TEST(Collision, RestitutionAndMomentum)
     }
   }
 }
+
+// relax scales the PND source: the (linear) PPE gives proportionally less pressure
+TEST(PPE, RelaxScalesThePressure)
+{
+  const double l0 = 0.01;
+  std::vector<double> centre;
+  for (double relax : {1.0, 0.5}) {
+    ParticleSet s = ParticleSet::block(2, 10, 10, 1, 0.98 * l0);
+    std::vector<int> kind(s.n, KIND_FLUID);
+    FluidConfig cfg;
+    cfg.l0 = l0;
+    cfg.re = 2.1 * l0;
+    cfg.clip_negative = false;
+    cfg.rtol = 1e-12;
+    cfg.source_relax = relax;
+    Projection proj(cfg, MPI_COMM_WORLD);
+    Fields f(s, kind);
+    NoGhosts none;
+    proj.projection_stage(f.view, none, 1e-3);
+    centre.push_back(f.p[5 * 10 + 5]);
+  }
+  ASSERT_GT(centre[0], 0.0);
+  EXPECT_NEAR(centre[1], 0.5 * centre[0], 1e-8 * centre[0]);
+}
+
+// negative_pressure zero clips an expanded lattice's tension; constants
+// literature drops the kappa normalisation (pressure larger by kappa)
+TEST(PPE, ClippingAndLiteratureConstants)
+{
+  const double l0 = 0.01;
+  auto centre_pressure = [&](double spacing, bool clip, bool calibrated) {
+    ParticleSet s = ParticleSet::block(2, 10, 10, 1, spacing);
+    std::vector<int> kind(s.n, KIND_FLUID);
+    FluidConfig cfg;
+    cfg.l0 = l0;
+    cfg.re = 2.1 * l0;
+    cfg.clip_negative = clip;
+    cfg.calibrated = calibrated;
+    cfg.rtol = 1e-12;
+    Projection proj(cfg, MPI_COMM_WORLD);
+    Fields f(s, kind);
+    NoGhosts none;
+    proj.projection_stage(f.view, none, 1e-3);
+    return f.p[5 * 10 + 5];
+  };
+  EXPECT_LT(centre_pressure(1.01 * l0, false, true), 0.0);
+  EXPECT_EQ(centre_pressure(1.01 * l0, true, true), 0.0);
+  const double calibrated = centre_pressure(0.98 * l0, false, true);
+  const double literature = centre_pressure(0.98 * l0, false, false);
+  const double kappa = calibrate_lattice(2, l0, Kernel(KernelType::Traditional, 2.1 * l0)).kappa;
+  EXPECT_NEAR(literature / calibrated, kappa, 1e-8);
+}

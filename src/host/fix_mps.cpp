@@ -189,6 +189,12 @@ void FixMPS::parse_arguments(int narg, char **arg)
       cfg_.rtol = mpsdem::parse_double(error, key, arg[iarg + 1]);
       if (cfg_.rtol <= 0.0 || cfg_.rtol >= 1.0) error->all(FLERR, "fix mps: rtol must lie in (0,1)");
       iarg += 2;
+    } else if (std::strcmp(key, "relax") == 0) {
+      need(1);
+      cfg_.source_relax = mpsdem::parse_double(error, key, arg[iarg + 1]);
+      if (cfg_.source_relax <= 0.0 || cfg_.source_relax > 1.0)
+        error->all(FLERR, "fix mps: relax must lie in (0, 1] (1 = the full PND source)");
+      iarg += 2;
     } else if (std::strcmp(key, "collision") == 0) {
       need(2);
       cfg_.collision_distance = mpsdem::parse_double(error, key, arg[iarg + 1]);
@@ -212,7 +218,7 @@ void FixMPS::parse_arguments(int narg, char **arg)
     } else {
       error->all(FLERR, format("fix mps: unknown keyword '%s'; see doc/fix_mps.rst for the "
                                "keywords (l0 re kernel scheme rho nu gravity beta surface_aux "
-                               "negative_pressure constants wall dummy every courant rtol max_iter pc_reuse collision -mps_*)", key).c_str());
+                               "negative_pressure constants wall dummy every courant rtol max_iter pc_reuse relax collision -mps_*)", key).c_str());
     }
   }
   if (!have_l0) error->all(FLERR, "fix mps: keyword 'l0' (initial particle spacing) is required");

@@ -170,7 +170,7 @@ StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, dou
   const double source = cfg_.rho / (dt * dt);
   // calibrated source: (n* - n0)/(kappa n0) is the lattice-exact compression,
   // so one projection removes the PND error instead of over-shooting by kappa
-  const double source_scale = cfg_.calibrated ? lattice().kappa : 1.0;
+  const double source_scale = (cfg_.calibrated ? lattice().kappa : 1.0) / cfg_.source_relax;
   rows_.clear();
   rows_.first_row = first;
   solution_.assign(local_rows, 0.0);

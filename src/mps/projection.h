@@ -37,6 +37,10 @@ struct FluidConfig {
   double rtol = 1e-6;        // KSP relative tolerance (HOSTS.md: 1e-6 with the previous pressure as guess)
   int max_iterations = 2000;
   int pc_reuse = 10;         // solves that may share one preconditioner setup
+  // relaxation coefficient of the PND source (practical MPS codes, e.g. the
+  // 0.2 of Koshizuka's textbook code): the share of the density error removed
+  // per step; 1 = the source of SCHEMES.md 1.5
+  double source_relax = 1.0;
   double collision_distance = 0.0;   // collision model (in l0), 0 = off
   double restitution = 0.2;
 };
