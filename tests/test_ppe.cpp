@@ -87,7 +87,7 @@ TEST(PPE, MatchesDenseReferenceSolve)
   cfg.l0 = l0;
   cfg.re = 2.1 * l0;
   cfg.rho = rho;
-  cfg.clip_negative = false;
+  cfg.negative = NegativePressure::NONE;
   cfg.rtol = 1e-12;
   Projection proj(cfg, MPI_COMM_WORLD);
 
@@ -160,7 +160,7 @@ TEST(PPE, CompressionGivesPositivePressureAndExpansion)
   FluidConfig cfg;
   cfg.l0 = l0;
   cfg.re = 2.1 * l0;
-  cfg.clip_negative = false;
+  cfg.negative = NegativePressure::NONE;
   Projection proj(cfg, MPI_COMM_WORLD);
   Fields f(s, kind);
   NoGhosts none;
@@ -218,7 +218,7 @@ TEST(PPE, RelaxScalesThePressure)
     FluidConfig cfg;
     cfg.l0 = l0;
     cfg.re = 2.1 * l0;
-    cfg.clip_negative = false;
+    cfg.negative = NegativePressure::NONE;
     cfg.rtol = 1e-12;
     cfg.source_relax = relax;
     Projection proj(cfg, MPI_COMM_WORLD);
@@ -231,30 +231,37 @@ TEST(PPE, RelaxScalesThePressure)
   EXPECT_NEAR(centre[1], 0.5 * centre[0], 1e-8 * centre[0]);
 }
 
-// negative_pressure zero clips an expanded lattice's tension; constants
+// negative_pressure: zero clips an expanded lattice's tension everywhere,
+// surface only next to a free surface, keep nowhere; constants
 // literature drops the kappa normalisation (pressure larger by kappa)
 TEST(PPE, ClippingAndLiteratureConstants)
 {
   const double l0 = 0.01;
-  auto centre_pressure = [&](double spacing, bool clip, bool calibrated) {
+  auto pressures = [&](double spacing, NegativePressure negative, bool calibrated) {
     ParticleSet s = ParticleSet::block(2, 10, 10, 1, spacing);
     std::vector<int> kind(s.n, KIND_FLUID);
     FluidConfig cfg;
     cfg.l0 = l0;
     cfg.re = 2.1 * l0;
-    cfg.clip_negative = clip;
+    cfg.negative = negative;
     cfg.calibrated = calibrated;
     cfg.rtol = 1e-12;
     Projection proj(cfg, MPI_COMM_WORLD);
     Fields f(s, kind);
     NoGhosts none;
     proj.projection_stage(f.view, none, 1e-3);
-    return f.p[5 * 10 + 5];
+    return f.p;
   };
-  EXPECT_LT(centre_pressure(1.01 * l0, false, true), 0.0);
-  EXPECT_EQ(centre_pressure(1.01 * l0, true, true), 0.0);
-  const double calibrated = centre_pressure(0.98 * l0, false, true);
-  const double literature = centre_pressure(0.98 * l0, false, false);
+  const int centre = 5 * 10 + 5, next_to_surface = 5 * 10 + 1;   // (1,5) touches (0,5)
+  const std::vector<double> keep = pressures(1.005 * l0, NegativePressure::NONE, true);
+  ASSERT_LT(keep[centre], 0.0);
+  ASSERT_LT(keep[next_to_surface], 0.0);
+  EXPECT_EQ(pressures(1.005 * l0, NegativePressure::ALL, true)[centre], 0.0);
+  const std::vector<double> near = pressures(1.005 * l0, NegativePressure::NEAR_SURFACE, true);
+  EXPECT_EQ(near[next_to_surface], 0.0);     // a free-surface neighbour: clipped
+  EXPECT_LT(near[centre], 0.0);              // deep inside: tension kept
+  const double calibrated = pressures(0.98 * l0, NegativePressure::NONE, true)[centre];
+  const double literature = pressures(0.98 * l0, NegativePressure::NONE, false)[centre];
   const double kappa = calibrate_lattice(2, l0, Kernel(KernelType::Traditional, 2.1 * l0)).kappa;
   EXPECT_NEAR(literature / calibrated, kappa, 1e-8);
 }

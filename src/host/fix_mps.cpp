@@ -154,9 +154,11 @@ void FixMPS::parse_arguments(int narg, char **arg)
       iarg += 2;
     } else if (std::strcmp(key, "negative_pressure") == 0) {
       need(1);
-      if (std::strcmp(arg[iarg + 1], "zero") == 0) cfg_.clip_negative = true;
-      else if (std::strcmp(arg[iarg + 1], "keep") == 0) cfg_.clip_negative = false;
-      else error->all(FLERR, "fix mps: negative_pressure must be 'zero' or 'keep'");
+      if (std::strcmp(arg[iarg + 1], "surface") == 0) cfg_.negative = mps::NegativePressure::NEAR_SURFACE;
+      else if (std::strcmp(arg[iarg + 1], "zero") == 0) cfg_.negative = mps::NegativePressure::ALL;
+      else if (std::strcmp(arg[iarg + 1], "keep") == 0) cfg_.negative = mps::NegativePressure::NONE;
+      else error->all(FLERR, "fix mps: negative_pressure must be 'surface' (zero next to a free "
+                             "surface), 'zero' (everywhere) or 'keep'");
       iarg += 2;
     } else if (std::strcmp(key, "constants") == 0) {
       need(1);

@@ -119,6 +119,22 @@ void Projection::collide(ParticleView &p, Exchange &exchange, double dt)
       for (int c = 0; c < dim; ++c) p.x[i][c] += shift_buf_[3 * i + c];
 }
 
+// doc/theory.md, "negative pressures": column_ is -1 for free-surface
+// particles (and for dummies, which is why kind is checked)
+bool Projection::clip_negative(const ParticleView &p, int i) const
+{
+  switch (cfg_.negative) {
+    case NegativePressure::ALL: return true;
+    case NegativePressure::NONE: return false;
+    case NegativePressure::NEAR_SURFACE: break;
+  }
+  for (int k = list_.start[i]; k < list_.start[i + 1]; ++k) {
+    const int j = list_.index[k];
+    if (has_pressure(p.kind[j]) && column_[j] < 0.0) return true;
+  }
+  return false;
+}
+
 StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, double dt)
 {
   const int nlocal = p.nlocal, nall = p.nall, dim = cfg_.dimension;
@@ -227,7 +243,7 @@ StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, dou
     if (p.kind[i] == KIND_NONE) continue;
     const int row = row_of_[i];
     p.pressure[i] = row >= 0 ? solution_[row] : 0.0;
-    if (cfg_.clip_negative && p.pressure[i] < 0.0) p.pressure[i] = 0.0;
+    if (p.pressure[i] < 0.0 && clip_negative(p, i)) p.pressure[i] = 0.0;
     if (!std::isfinite(p.pressure[i]))
       throw Error("pressure is NaN or infinite after the PPE solve: the flow has "
                   "diverged; reduce the timestep");

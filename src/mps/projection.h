@@ -17,6 +17,11 @@
 
 namespace mps {
 
+// NEAR_SURFACE: particles with a free-surface neighbour, where the truncated
+// support lowers the PND (0.992 n0 one row below a flat surface) and the PND
+// source invents a tension; ALL: every particle; NONE: keep them.
+enum class NegativePressure { NEAR_SURFACE, ALL, NONE };
+
 struct FluidConfig {
   int dimension = 2;
   double l0 = 0.0;
@@ -27,10 +32,10 @@ struct FluidConfig {
   double gravity[3] = {0.0, 0.0, 0.0};
   double beta = 0.97;        // free-surface threshold (eq. 1.6)
   double aux_threshold = 0.2;// auxiliary surface test (eq. 1.7), 0 = off
-  // Negative pressures set to zero after the solve (SCHEMES.md 1.5, "common
-  // practical additions"): without it the PND source pulls the second row
-  // below a free surface inwards and P_hat-gradient pairs cluster.
-  bool clip_negative = true;
+  // Which negative pressures are set to zero after the solve (SCHEMES.md
+  // 1.5, "common practical additions"): only next to a free surface (default),
+  // everywhere, or nowhere; see doc/theory.md.
+  NegativePressure negative = NegativePressure::NEAR_SURFACE;
   // Operator normalisations from the reference lattice (SCHEMES.md 0); false
   // gives the literature constants (K&O 1996 PND source unscaled).
   bool calibrated = true;
@@ -102,6 +107,7 @@ class Projection {
  private:
   void mark_included(const ParticleView &p);
   void collide(ParticleView &p, Exchange &exchange, double dt);
+  bool clip_negative(const ParticleView &p, int i) const;
 
   FluidConfig cfg_;
   MPI_Comm world_;
