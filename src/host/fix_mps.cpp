@@ -312,6 +312,7 @@ void FixMPS::setup(int)
   fluid_count_ = static_cast<long>(group->count(igroup));
   dt_mps_ = every_ * update->dt;
   projection_->reset_times();
+  neighbour_build_seen_ = -1;   // the host rebuilt its lists in setup
 }
 
 // Time per phase of the MPS step over the run (max over ranks), in the style of
@@ -379,13 +380,19 @@ void FixMPS::run_numerics(void (FixMPS::*stage)())
 void FixMPS::stage_explicit()
 {
   refresh_view();
-  projection_->explicit_stage(view_, *this, dt_mps_);
+  // atoms keep their indices until the host rebuilds its lists (migration and
+  // sorting happen only then); with every > 1, walls may have moved far
+  const bool same_atoms = every_ == 1 && neighbour_build_seen_ == (long) neighbor->lastcall &&
+                          nall_seen_ == atom->nlocal + atom->nghost;
+  projection_->explicit_stage(view_, *this, dt_mps_, same_atoms);
 }
 
 void FixMPS::stage_projection()
 {
   refresh_view();
   last_ = projection_->projection_stage(view_, *this, dt_mps_);
+  neighbour_build_seen_ = (long) neighbor->lastcall;
+  nall_seen_ = atom->nlocal + atom->nghost;
 }
 
 void FixMPS::initial_integrate(int)

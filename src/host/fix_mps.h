@@ -78,6 +78,8 @@ class FixMPS : public Fix, public mps::Exchange {
   std::vector<int> kind_;
   double dt_mps_ = 0.0;
   bool stage_pending_ = false;
+  long neighbour_build_seen_ = -1;   // host's neighbor->lastcall at the last projection
+  int nall_seen_ = -1;
   long fluid_count_ = -1;
 
   // per-atom state owned by the fix (migrates with atoms)

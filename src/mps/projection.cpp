@@ -47,16 +47,23 @@ void Projection::mark_included(const ParticleView &p)
   for (int i = 0; i < p.nall; ++i) include_[i] = p.kind[i] != KIND_NONE;
 }
 
-void Projection::explicit_stage(ParticleView &p, Exchange &exchange, double dt)
+void Projection::explicit_stage(ParticleView &p, Exchange &exchange, double dt, bool same_atoms)
 {
   PhaseClock clock(times_);
   const double *g = cfg_.gravity;
   std::vector<double> accel(3 * p.nlocal, 0.0);
   if (cfg_.nu > 0.0) {
     // only the viscous term needs neighbours: an inviscid run skips the search
-    mark_included(p);
     exchange.forward({}, {p.v});
-    build_neighbours(p.x, p.nlocal, p.nall, cfg_.dimension, kernel_, include_.data(), list_);
+    // the projection's pairs are still the right ones when no atom changed
+    // index; the positions moved only by the correction (w vanishes at re,
+    // so a pair crossing the support edge in between costs nothing)
+    if (same_atoms && list_valid_ && static_cast<int>(list_.start.size()) == p.nlocal + 1) {
+      refresh_neighbours(p.x, p.nlocal, cfg_.dimension, kernel_, list_);
+    } else {
+      mark_included(p);
+      build_neighbours(p.x, p.nlocal, p.nall, cfg_.dimension, kernel_, include_.data(), list_);
+    }
     clock.lap(PhaseTimes::NEIGHBOURS);
     for (int i = 0; i < p.nlocal; ++i) {
       if (p.kind[i] != KIND_FLUID) continue;
@@ -286,6 +293,7 @@ StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, dou
   report.n_surface = total[0];
   report.n_fluid = total[1];
   report.n_rows = total[2];
+  list_valid_ = true;
   clock.lap(PhaseTimes::CORRECTION);
   return report;
 }

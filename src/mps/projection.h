@@ -98,7 +98,10 @@ class Projection {
   void reset_times() { times_ = PhaseTimes(); }
 
   // u* = u + dt (g + nu lap u),  x* = x + dt u*  for local fluid particles.
-  void explicit_stage(ParticleView &p, Exchange &exchange, double dt);
+  // same_atoms: the host has not rebuilt its neighbour lists (no migration,
+  // sorting or new ghosts) since the last projection, so that projection's
+  // pair list is refreshed at the current positions instead of rebuilt.
+  void explicit_stage(ParticleView &p, Exchange &exchange, double dt, bool same_atoms = false);
 
   // PND at x*, free surface, PPE, correction u = u* - dt/rho grad P, and
   // x = x* + dt (u - u*); ghosts get the corrected x and u.
@@ -115,6 +118,7 @@ class Projection {
   Operators ops_;
   std::unique_ptr<PressureSolver> solver_;
   NeighbourList list_;
+  bool list_valid_ = false;   // list_ holds the pairs of the last projection
   std::vector<int> include_;
   std::vector<double> column_;       // global PPE row of each local+ghost particle, -1 if none
   std::vector<double> shift_buf_;    // correction displacement, 3 per particle
