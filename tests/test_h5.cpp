@@ -29,12 +29,13 @@ struct TempDir {
   {
     int rank = 0;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-    std::string tmpl = "/tmp/mpsdem_h5_" + std::to_string(rank) + "_XXXXXX";
+    const std::string base = std::filesystem::temp_directory_path().string();
+    std::string tmpl = base + "/mpsdem_h5_" + std::to_string(rank) + "_XXXXXX";
     std::vector<char> buf(tmpl.begin(), tmpl.end());
     buf.push_back('\0');
     const char *dir = mkdtemp(buf.data());
     EXPECT_NE(dir, nullptr);
-    path = dir ? dir : "/tmp";
+    path = dir ? dir : base;
   }
   ~TempDir()
   {
