@@ -41,6 +41,25 @@ Projection::Projection(const FluidConfig &config, MPI_Comm world)
 {
 }
 
+// The two position updates of a step (collision, pressure correction) move
+// local fluid particles by shift_buf_; ghosts get the same shift and the new
+// velocity, so that their positions stay consistent until the host's next
+// forward communication.
+void Projection::clear_shift(int nall)
+{
+  shift_buf_.assign(3 * nall, 0.0);
+  shift_rows_.resize(nall);
+  for (int i = 0; i < nall; ++i) shift_rows_[i] = &shift_buf_[3 * i];
+}
+
+void Projection::forward_shift(ParticleView &p, Exchange &exchange)
+{
+  exchange.forward({}, {shift_rows_.data(), p.v});
+  for (int i = p.nlocal; i < p.nall; ++i)
+    if (p.kind[i] == KIND_FLUID)
+      for (int d = 0; d < cfg_.dimension; ++d) p.x[i][d] += shift_buf_[3 * i + d];
+}
+
 void Projection::mark_included(const ParticleView &p)
 {
   include_.resize(p.nall);
@@ -51,7 +70,8 @@ void Projection::explicit_stage(ParticleView &p, Exchange &exchange, double dt, 
 {
   PhaseClock clock(times_);
   const double *g = cfg_.gravity;
-  std::vector<double> accel(3 * p.nlocal, 0.0);
+  std::vector<double> &accel = accel_;
+  accel.assign(3 * p.nlocal, 0.0);
   if (cfg_.nu > 0.0) {
     // only the viscous term needs neighbours: an inviscid run skips the search
     exchange.forward({}, {p.v});
@@ -96,9 +116,7 @@ void Projection::collide(ParticleView &p, Exchange &exchange, double dt)
   const double limit = cfg_.collision_distance * cfg_.l0;
   const double e = cfg_.restitution;
   const int dim = cfg_.dimension;
-  shift_buf_.assign(3 * p.nall, 0.0);
-  shift_rows_.resize(p.nall);
-  for (int i = 0; i < p.nall; ++i) shift_rows_[i] = &shift_buf_[3 * i];
+  clear_shift(p.nall);
   std::vector<double> dv(3 * p.nlocal, 0.0);
   for (int i = 0; i < p.nlocal; ++i) {
     if (p.kind[i] != KIND_FLUID) continue;
@@ -120,10 +138,7 @@ void Projection::collide(ParticleView &p, Exchange &exchange, double dt)
       shift_buf_[3 * i + c] = dt * dv[3 * i + c];
       p.x[i][c] += dt * dv[3 * i + c];
     }
-  exchange.forward({}, {shift_rows_.data(), p.v});
-  for (int i = p.nlocal; i < p.nall; ++i)
-    if (p.kind[i] == KIND_FLUID)
-      for (int c = 0; c < dim; ++c) p.x[i][c] += shift_buf_[3 * i + c];
+  forward_shift(p, exchange);
 }
 
 // doc/theory.md, "negative pressures": column_ is -1 for free-surface
@@ -258,9 +273,7 @@ StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, dou
   exchange.forward({p.pressure}, {});
 
   // correction with the stabilised gradient of eq. 1.3
-  shift_buf_.assign(3 * nall, 0.0);
-  shift_rows_.resize(nall);
-  for (int i = 0; i < nall; ++i) shift_rows_[i] = &shift_buf_[3 * i];
+  clear_shift(nall);
   double max_speed2 = 0.0;
   for (int i = 0; i < nlocal; ++i) {
     if (p.kind[i] != KIND_FLUID) continue;
@@ -279,20 +292,16 @@ StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, dou
                   "has diverged; reduce the timestep");
     max_speed2 = std::max(max_speed2, speed2);
   }
-  exchange.forward({}, {shift_rows_.data(), p.v});
-  for (int i = nlocal; i < nall; ++i)
-    if (p.kind[i] == KIND_FLUID)
-      for (int d = 0; d < dim; ++d) p.x[i][d] += shift_buf_[3 * i + d];
+  forward_shift(p, exchange);
 
   double local_max = std::sqrt(max_speed2), global_max = 0.0;
   MPI_Allreduce(&local_max, &global_max, 1, MPI_DOUBLE, MPI_MAX, world_);
-  long counts[3] = {local_surface, local_fluid, local_rows}, total[3];
-  MPI_Allreduce(counts, total, 3, MPI_LONG, MPI_SUM, world_);
+  long counts[2] = {local_surface, local_fluid}, total[2];
+  MPI_Allreduce(counts, total, 2, MPI_LONG, MPI_SUM, world_);
   report.max_speed = global_max;
   report.max_courant = global_max * dt / cfg_.l0;
   report.n_surface = total[0];
   report.n_fluid = total[1];
-  report.n_rows = total[2];
   list_valid_ = true;
   clock.lap(PhaseTimes::CORRECTION);
   return report;

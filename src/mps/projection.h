@@ -83,7 +83,6 @@ struct StepReport {
   double max_speed = 0.0;
   long n_surface = 0;
   long n_fluid = 0;
-  long n_rows = 0;
 };
 
 class Projection {
@@ -111,6 +110,8 @@ class Projection {
   void mark_included(const ParticleView &p);
   void collide(ParticleView &p, Exchange &exchange, double dt);
   bool clip_negative(const ParticleView &p, int i) const;
+  void clear_shift(int nall);
+  void forward_shift(ParticleView &p, Exchange &exchange);
 
   FluidConfig cfg_;
   MPI_Comm world_;
@@ -123,6 +124,7 @@ class Projection {
   std::vector<double> column_;       // global PPE row of each local+ghost particle, -1 if none
   std::vector<double> shift_buf_;    // correction displacement, 3 per particle
   std::vector<double *> shift_rows_;
+  std::vector<double> accel_;        // explicit-stage acceleration, 3 per local particle
   std::vector<int> row_of_;          // local particle -> local row
   SparseRows rows_;
   std::vector<double> solution_;
