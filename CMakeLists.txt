@@ -34,6 +34,7 @@ add_library(mpsdem_numerics STATIC
   src/mps/pressure_solver.cpp
   src/mps/projection.cpp
   src/mps/schemes.cpp
+  src/mps/variable_density.cpp
   src/mps/petsc_runtime.cpp
   src/mps/h5_writer.cpp)
 target_include_directories(mpsdem_numerics PUBLIC src ${HDF5_C_INCLUDE_DIRS})
@@ -50,6 +51,7 @@ set(MPSDEM_HOST_SOURCES
   src/host/dump_mps_h5.cpp
   src/host/register_styles.cpp
   src/host/compat.cpp
+  src/host/keywords.cpp
   src/host/main.cpp)
 
 # ---- LAMMPS launcher --------------------------------------------------------

@@ -9,6 +9,7 @@
 #include "input.h"
 #include "variable.h"
 
+#include "host/keywords.h"
 #include "mps/error.h"
 #include "mps/petsc_runtime.h"
 
@@ -118,236 +119,148 @@ FixMPS::~FixMPS()
   memory->destroy(peratom_);
 }
 
-// yes/no value of a scheme switch keyword
-bool FixMPS::parse_switch(const char *keyword, const char *value)
-{
-  if (std::strcmp(value, "yes") == 0) return true;
-  if (std::strcmp(value, "no") == 0) return false;
-  mpsdem::fail_all(error, FLERR, format("fix mps: keyword '%s' takes yes or no, not '%s'", keyword, value));
-  return false;
-}
-
 void FixMPS::parse_arguments(int narg, char **arg)
 {
   bool have_l0 = false;
-  int iarg = 3;
-  auto need = [&](int count) {
-    if (iarg + count >= narg)
-      mpsdem::fail_all(error, FLERR, format("fix mps: keyword '%s' needs %d value(s)", arg[iarg], count));
+  mpsdem::Keywords kw(error, "fix mps");
+  // numbers with their legal range, in the keyword's own words
+  auto positive = [&](const char *key, const char *text) {
+    return kw.in_range(key, text, 0.0, INFINITY, true, false, "");
   };
-  while (iarg < narg) {
-    const char *key = arg[iarg];
-    if (std::strncmp(key, "-mps_", 5) == 0) {
-      // PETSc option, with a value unless the next word is another option
-      petsc_options_ += std::string(" ") + key;
-      if (iarg + 1 < narg && arg[iarg + 1][0] != '-') {
-        petsc_options_ += std::string(" ") + arg[iarg + 1];
-        iarg += 1;
-      } else if (iarg + 1 < narg && std::strncmp(arg[iarg + 1], "-mps_", 5) != 0) {
-        petsc_options_ += std::string(" ") + arg[iarg + 1];   // a negative number
-        iarg += 1;
-      }
-      iarg += 1;
-    } else if (std::strcmp(key, "l0") == 0) {
-      need(1);
-      cfg_.l0 = mpsdem::parse_double(error, key, arg[iarg + 1]);
-      if (cfg_.l0 <= 0.0) error->all(FLERR, "fix mps: l0 must be positive");
-      have_l0 = true;
-      iarg += 2;
-    } else if (std::strcmp(key, "re") == 0) {
-      need(1);
-      re_over_l0_ = mpsdem::parse_double(error, key, arg[iarg + 1]);
-      iarg += 2;
-    } else if (std::strcmp(key, "kernel") == 0) {
-      need(1);
-      if (!mps::parse_kernel(arg[iarg + 1], cfg_.kernel))
-        mpsdem::fail_all(error, FLERR, format("fix mps: unknown kernel '%s'; use traditional or wendland",
-                                 arg[iarg + 1]));
-      iarg += 2;
-    } else if (std::strcmp(key, "scheme") == 0) {
-      need(1);
-      std::string why;
-      if (!mps::parse_scheme(arg[iarg + 1], cfg_.scheme, why))
-        mpsdem::fail_all(error, FLERR, format("fix mps: scheme '%s': %s; e.g. scheme MPS-HS-HL-ECS-GC-DS-SPP",
-                                 arg[iarg + 1], why.c_str()));
-      iarg += 2;
-    } else if (std::strcmp(key, "gradient") == 0) {
-      need(1);
-      if (std::strcmp(arg[iarg + 1], "cmps") == 0) cfg_.scheme.cmps = true;
-      else if (std::strcmp(arg[iarg + 1], "standard") == 0) cfg_.scheme.cmps = false;
-      else error->all(FLERR, "fix mps: gradient must be 'standard' or 'cmps'");
-      iarg += 2;
-    } else if (std::strcmp(key, "hs") == 0 || std::strcmp(key, "hl") == 0 ||
-               std::strcmp(key, "ecs") == 0 || std::strcmp(key, "gc") == 0 ||
-               std::strcmp(key, "ds") == 0 || std::strcmp(key, "spp") == 0) {
-      need(1);
-      const bool on = parse_switch(key, arg[iarg + 1]);
-      mps::Scheme &sch = cfg_.scheme;
-      bool *flag = key[0] == 'h' ? (key[1] == 's' ? &sch.hs : &sch.hl)
-                 : key[0] == 'e' ? &sch.ecs : key[0] == 'g' ? &sch.gc
-                 : key[0] == 'd' ? &sch.ds : &sch.spp;
-      *flag = on;
-      iarg += 2;
-    } else if (std::strcmp(key, "alpha_ds") == 0) {
-      need(1);
-      cfg_.alpha_ds = mpsdem::parse_double(error, key, arg[iarg + 1]);
-      if (cfg_.alpha_ds <= 0.0 || cfg_.alpha_ds > 1.0)
-        error->all(FLERR, "fix mps: alpha_ds must lie in (0, 1] (target distance in l0, default 0.9)");
-      iarg += 2;
-    } else if (std::strcmp(key, "xsph") == 0) {
-      need(1);
-      cfg_.xsph = mpsdem::parse_double(error, key, arg[iarg + 1]);
-      if (cfg_.xsph < 0.0 || cfg_.xsph > 1.0)
-        error->all(FLERR, "fix mps: xsph must lie in [0, 1] (0 = off; e.g. xsph 0.1)");
-      iarg += 2;
-    } else if (std::strcmp(key, "rho/type") == 0) {
-      need(2);
-      const int type = mpsdem::parse_int(error, key, arg[iarg + 1]);
-      if (type < 1 || type > atom->ntypes)
-        mpsdem::fail_all(error, FLERR, format("fix mps: rho/type: atom type %d does not exist (1..%d)",
-                                 type, atom->ntypes));
-      const double value = mpsdem::parse_double(error, key, arg[iarg + 2]);
-      if (value <= 0.0) error->all(FLERR, "fix mps: rho/type density must be positive");
-      if (rho_of_type_.empty()) rho_of_type_.assign(atom->ntypes + 1, -1.0);
-      rho_of_type_[type] = value;
-      iarg += 3;
-    } else if (std::strcmp(key, "rho/atom") == 0) {
-      rho_per_atom_ = true;   // from each atom's mass and radius (set ... density)
-      iarg += 1;
-    } else if (std::strcmp(key, "ppe_density") == 0) {
-      need(1);
-      if (std::strcmp(arg[iarg + 1], "mean") == 0) cfg_.density_form = mps::DensityForm::MEAN;
-      else if (std::strcmp(arg[iarg + 1], "row") == 0) cfg_.density_form = mps::DensityForm::ROW;
-      else error->all(FLERR, "fix mps: ppe_density must be 'mean' (2/(rho_i+rho_j), symmetric) "
-                             "or 'row' (1/rho_i, nonsymmetric)");
-      iarg += 2;
-    } else if (std::strcmp(key, "pnd_mix") == 0) {
-      need(1);
-      cfg_.pnd_mix = mpsdem::parse_double(error, key, arg[iarg + 1]);
-      if (cfg_.pnd_mix < 0.0 || cfg_.pnd_mix > 1.0)
-        error->all(FLERR, "fix mps: pnd_mix must lie in [0, 1] (share of the PND source mixed into HS)");
-      iarg += 2;
-    } else if (std::strcmp(key, "dummy_pressure") == 0) {
-      need(1);
-      dummy_pressure_given_ = true;
-      if (std::strcmp(arg[iarg + 1], "none") == 0) cfg_.dummy_pressure = false;
-      else if (std::strcmp(arg[iarg + 1], "hydrostatic") == 0) cfg_.dummy_pressure = true;
-      else error->all(FLERR, "fix mps: dummy_pressure must be 'none' (dummies only fill the "
-                             "number density) or 'hydrostatic' (nearest wall pressure + rho g.dx)");
-      iarg += 2;
-    } else if (std::strcmp(key, "wall_pressure") == 0) {
-      need(1);
-      if (std::strcmp(arg[iarg + 1], "solve") == 0) cfg_.wall_pressure_zero = false;
-      else if (std::strcmp(arg[iarg + 1], "zero") == 0) cfg_.wall_pressure_zero = true;
-      else error->all(FLERR, "fix mps: wall_pressure must be 'solve' or 'zero'");
-      iarg += 2;
-    } else if (std::strcmp(key, "rho") == 0) {
-      need(1);
-      cfg_.rho = mpsdem::parse_double(error, key, arg[iarg + 1]);
-      if (cfg_.rho <= 0.0) error->all(FLERR, "fix mps: rho must be positive");
-      iarg += 2;
-    } else if (std::strcmp(key, "nu") == 0) {
-      need(1);
-      cfg_.nu = mpsdem::parse_double(error, key, arg[iarg + 1]);
-      if (cfg_.nu < 0.0) error->all(FLERR, "fix mps: nu must not be negative");
-      iarg += 2;
-    } else if (std::strcmp(key, "gravity") == 0) {
-      need(3);
-      for (int d = 0; d < 3; ++d) {
-        const char *value = arg[iarg + 1 + d];
-        gravity_var_[d].clear();
-        if (std::strncmp(value, "v_", 2) == 0) {
-          gravity_var_[d] = value + 2;   // equal-style variable, evaluated every MPS step
-          cfg_.gravity[d] = 0.0;
-        } else {
-          cfg_.gravity[d] = mpsdem::parse_double(error, key, value);
-        }
-      }
-      iarg += 4;
-    } else if (std::strcmp(key, "beta") == 0) {
-      need(1);
-      cfg_.beta = mpsdem::parse_double(error, key, arg[iarg + 1]);
-      if (cfg_.beta <= 0.0 || cfg_.beta >= 1.0)
-        error->all(FLERR, "fix mps: beta must lie between 0 and 1 (default 0.97)");
-      iarg += 2;
-    } else if (std::strcmp(key, "surface_aux") == 0) {
-      need(1);
-      cfg_.aux_threshold = mpsdem::parse_double(error, key, arg[iarg + 1]);
-      if (cfg_.aux_threshold < 0.0) error->all(FLERR, "fix mps: surface_aux must be >= 0 (0 = off)");
-      iarg += 2;
-    } else if (std::strcmp(key, "negative_pressure") == 0) {
-      need(1);
-      if (std::strcmp(arg[iarg + 1], "surface") == 0) cfg_.negative = mps::NegativePressure::NEAR_SURFACE;
-      else if (std::strcmp(arg[iarg + 1], "zero") == 0) cfg_.negative = mps::NegativePressure::ALL;
-      else if (std::strcmp(arg[iarg + 1], "keep") == 0) cfg_.negative = mps::NegativePressure::NONE;
-      else error->all(FLERR, "fix mps: negative_pressure must be 'surface' (zero next to a free "
-                             "surface), 'zero' (everywhere) or 'keep'");
-      iarg += 2;
-    } else if (std::strcmp(key, "constants") == 0) {
-      need(1);
-      if (std::strcmp(arg[iarg + 1], "calibrated") == 0) cfg_.calibrated = true;
-      else if (std::strcmp(arg[iarg + 1], "literature") == 0) cfg_.calibrated = false;
-      else error->all(FLERR, "fix mps: constants must be 'calibrated' or 'literature'");
-      iarg += 2;
-    } else if (std::strcmp(key, "wall") == 0) {
-      need(1);
-      wall_group_ = arg[iarg + 1];
-      wall_bit_ = group_bit_of(key, arg[iarg + 1]);
-      iarg += 2;
-    } else if (std::strcmp(key, "dummy") == 0) {
-      need(1);
-      dummy_group_ = arg[iarg + 1];
-      dummy_bit_ = group_bit_of(key, arg[iarg + 1]);
-      iarg += 2;
-    } else if (std::strcmp(key, "every") == 0) {
-      need(1);
-      every_ = mpsdem::parse_int(error, key, arg[iarg + 1]);
-      if (every_ < 1) error->all(FLERR, "fix mps: every must be a positive integer");
-      iarg += 2;
-    } else if (std::strcmp(key, "courant") == 0) {
-      need(1);
-      courant_limit_ = mpsdem::parse_double(error, key, arg[iarg + 1]);
-      if (courant_limit_ <= 0.0) error->all(FLERR, "fix mps: courant limit must be positive");
-      iarg += 2;
-    } else if (std::strcmp(key, "rtol") == 0) {
-      need(1);
-      cfg_.rtol = mpsdem::parse_double(error, key, arg[iarg + 1]);
-      if (cfg_.rtol <= 0.0 || cfg_.rtol >= 1.0) error->all(FLERR, "fix mps: rtol must lie in (0,1)");
-      iarg += 2;
-    } else if (std::strcmp(key, "relax") == 0) {
-      need(1);
-      cfg_.source_relax = mpsdem::parse_double(error, key, arg[iarg + 1]);
-      if (cfg_.source_relax <= 0.0 || cfg_.source_relax > 1.0)
-        error->all(FLERR, "fix mps: relax must lie in (0, 1] (1 = the full PND source)");
-      iarg += 2;
-    } else if (std::strcmp(key, "collision") == 0) {
-      need(2);
-      cfg_.collision_distance = mpsdem::parse_double(error, key, arg[iarg + 1]);
-      cfg_.restitution = mpsdem::parse_double(error, key, arg[iarg + 2]);
-      if (cfg_.collision_distance < 0.0 || cfg_.collision_distance >= 1.0)
-        error->all(FLERR, "fix mps: collision distance must lie in [0, 1) (in l0; 0 = off), "
-                          "e.g. collision 0.5 0.2");
-      if (cfg_.restitution < 0.0 || cfg_.restitution > 1.0)
-        error->all(FLERR, "fix mps: collision restitution must lie in [0, 1]");
-      iarg += 3;
-    } else if (std::strcmp(key, "pc_reuse") == 0) {
-      need(1);
-      cfg_.pc_reuse = mpsdem::parse_int(error, key, arg[iarg + 1]);
-      if (cfg_.pc_reuse < 0) error->all(FLERR, "fix mps: pc_reuse must be >= 0 (0 = rebuild every step)");
-      iarg += 2;
-    } else if (std::strcmp(key, "max_iter") == 0) {
-      need(1);
-      cfg_.max_iterations = mpsdem::parse_int(error, key, arg[iarg + 1]);
-      if (cfg_.max_iterations < 1) error->all(FLERR, "fix mps: max_iter must be positive");
-      iarg += 2;
-    } else {
-      mpsdem::fail_all(error, FLERR, format("fix mps: unknown keyword '%s'; see doc/fix_mps.rst for the "
-                               "keywords (l0 re kernel scheme gradient hs hl ecs gc ds spp alpha_ds xsph rho rho/type "
-                               "rho/atom ppe_density pnd_mix nu gravity beta surface_aux negative_pressure constants "
-                               "wall wall_pressure dummy dummy_pressure every courant rtol max_iter pc_reuse relax "
-                               "collision -mps_*)", key));
+  kw.add_prefix("-mps_", [&](int n, char **a) {
+    // PETSc option, with a value unless the next word is another option
+    petsc_options_ += std::string(" ") + a[0];
+    if (n > 1 && std::strncmp(a[1], "-mps_", 5) != 0) {
+      petsc_options_ += std::string(" ") + a[1];   // a value, possibly negative
+      return 2;
     }
+    return 1;
+  });
+  kw.add("l0", 1, [&](char **v) {
+    cfg_.l0 = positive("l0", v[0]);
+    have_l0 = true;
+  });
+  kw.add("re", 1, [&](char **v) { re_over_l0_ = kw.number("re", v[0]); });
+  kw.add("kernel", 1, [&](char **v) {
+    if (!mps::parse_kernel(v[0], cfg_.kernel))
+      kw.fail(format("unknown kernel '%s'; use traditional or wendland", v[0]));
+  });
+  kw.add("scheme", 1, [&](char **v) {
+    std::string why;
+    if (!mps::parse_scheme(v[0], cfg_.scheme, why))
+      kw.fail(format("scheme '%s': %s; e.g. scheme MPS-HS-HL-ECS-GC-DS-SPP", v[0], why.c_str()));
+  });
+  kw.add("gradient", 1, [&](char **v) {
+    cfg_.scheme.cmps = kw.choice("gradient", v[0], {"standard", "cmps"}) == 1;
+  });
+  // one switch per scheme option (SCHEMES.md 2-4)
+  const std::pair<const char *, bool mps::Scheme::*> switches[] = {
+      {"hs", &mps::Scheme::hs}, {"hl", &mps::Scheme::hl}, {"ecs", &mps::Scheme::ecs},
+      {"gc", &mps::Scheme::gc}, {"ds", &mps::Scheme::ds}, {"spp", &mps::Scheme::spp}};
+  for (const auto &s : switches) {
+    const char *name = s.first;
+    bool mps::Scheme::*flag = s.second;
+    kw.add(name, 1, [&, name, flag](char **v) { cfg_.scheme.*flag = kw.yes_no(name, v[0]); });
   }
+  kw.add("alpha_ds", 1, [&](char **v) {
+    cfg_.alpha_ds = kw.in_range("alpha_ds", v[0], 0.0, 1.0, true, false,
+                                "(target distance in l0, default 0.9)");
+  });
+  kw.add("xsph", 1, [&](char **v) {
+    cfg_.xsph = kw.in_range("xsph", v[0], 0.0, 1.0, false, false, "(0 = off; e.g. xsph 0.1)");
+  });
+  kw.add("rho/type", 2, [&](char **v) {
+    const int type = kw.integer("rho/type", v[0]);
+    if (type < 1 || type > atom->ntypes)
+      kw.fail(format("rho/type: atom type %d does not exist (1..%d)", type, atom->ntypes));
+    if (rho_of_type_.empty()) rho_of_type_.assign(atom->ntypes + 1, -1.0);
+    rho_of_type_[type] = positive("rho/type density", v[1]);
+  });
+  kw.add("rho/atom", 0, [&](char **) { rho_per_atom_ = true; });   // from mass and radius
+  kw.add("ppe_density", 1, [&](char **v) {
+    const mps::DensityForm forms[] = {mps::DensityForm::MEAN, mps::DensityForm::ROW,
+                                      mps::DensityForm::GRADIENT};
+    cfg_.density_form = forms[kw.choice("ppe_density", v[0], {"mean", "row", "gradient"},
+                                        "mean: 2/(rho_i+rho_j), symmetric; row: 1/rho_i; "
+                                        "gradient: 1/rho_i with the density-gradient term")];
+  });
+  kw.add("pnd_mix", 1, [&](char **v) {
+    cfg_.pnd_mix = kw.in_range("pnd_mix", v[0], 0.0, 1.0, false, false,
+                               "(share of the PND source mixed into HS)");
+  });
+  kw.add("dummy_pressure", 1, [&](char **v) {
+    dummy_pressure_given_ = true;
+    cfg_.dummy_pressure = kw.choice("dummy_pressure", v[0], {"none", "hydrostatic"},
+                                    "none: dummies only fill the number density; hydrostatic: "
+                                    "nearest wall pressure + rho g.dx") == 1;
+  });
+  kw.add("wall_pressure", 1, [&](char **v) {
+    cfg_.wall_pressure_zero = kw.choice("wall_pressure", v[0], {"solve", "zero"}) == 1;
+  });
+  kw.add("rho", 1, [&](char **v) { cfg_.rho = positive("rho", v[0]); });
+  kw.add("nu", 1, [&](char **v) {
+    cfg_.nu = kw.in_range("nu", v[0], 0.0, INFINITY, false, false, "");
+  });
+  kw.add("gravity", 3, [&](char **v) {
+    for (int d = 0; d < 3; ++d) {
+      gravity_var_[d].clear();
+      cfg_.gravity[d] = 0.0;
+      if (std::strncmp(v[d], "v_", 2) == 0) gravity_var_[d] = v[d] + 2;   // equal-style, per MPS step
+      else cfg_.gravity[d] = kw.number("gravity", v[d]);
+    }
+  });
+  kw.add("beta", 1, [&](char **v) {
+    cfg_.beta = kw.in_range("beta", v[0], 0.0, 1.0, true, true, "(default 0.97)");
+  });
+  kw.add("surface_aux", 1, [&](char **v) {
+    cfg_.aux_threshold = kw.in_range("surface_aux", v[0], 0.0, INFINITY, false, false, "(0 = off)");
+  });
+  kw.add("negative_pressure", 1, [&](char **v) {
+    const mps::NegativePressure kinds[] = {mps::NegativePressure::NEAR_SURFACE,
+                                           mps::NegativePressure::ALL, mps::NegativePressure::NONE};
+    cfg_.negative = kinds[kw.choice("negative_pressure", v[0], {"surface", "zero", "keep"},
+                                    "surface: zero next to a free surface")];
+  });
+  kw.add("constants", 1, [&](char **v) {
+    cfg_.calibrated = kw.choice("constants", v[0], {"calibrated", "literature"}) == 0;
+  });
+  kw.add("wall", 1, [&](char **v) {
+    wall_group_ = v[0];
+    wall_bit_ = group_bit_of("wall", v[0]);
+  });
+  kw.add("dummy", 1, [&](char **v) {
+    dummy_group_ = v[0];
+    dummy_bit_ = group_bit_of("dummy", v[0]);
+  });
+  kw.add("every", 1, [&](char **v) {
+    every_ = kw.integer("every", v[0]);
+    if (every_ < 1) kw.fail("every must be a positive integer");
+  });
+  kw.add("courant", 1, [&](char **v) { courant_limit_ = positive("courant limit", v[0]); });
+  kw.add("rtol", 1, [&](char **v) {
+    cfg_.rtol = kw.in_range("rtol", v[0], 0.0, 1.0, true, true, "");
+  });
+  kw.add("relax", 1, [&](char **v) {
+    cfg_.source_relax = kw.in_range("relax", v[0], 0.0, 1.0, true, false, "(1 = the full PND source)");
+  });
+  kw.add("collision", 2, [&](char **v) {
+    cfg_.collision_distance = kw.in_range("collision distance", v[0], 0.0, 1.0, false, true,
+                                          "(in l0; 0 = off), e.g. collision 0.5 0.2");
+    cfg_.restitution = kw.in_range("collision restitution", v[1], 0.0, 1.0, false, false, "");
+  });
+  kw.add("pc_reuse", 1, [&](char **v) {
+    cfg_.pc_reuse = kw.integer("pc_reuse", v[0]);
+    if (cfg_.pc_reuse < 0) kw.fail("pc_reuse must be >= 0 (0 = rebuild every step)");
+  });
+  kw.add("max_iter", 1, [&](char **v) {
+    cfg_.max_iterations = kw.integer("max_iter", v[0]);
+    if (cfg_.max_iterations < 1) kw.fail("max_iter must be positive");
+  });
+  kw.add("stabiliser_stats", 1, [&](char **v) {
+    cfg_.stabiliser_stats = kw.yes_no("stabiliser_stats", v[0]);
+  });
+  kw.parse(3, narg, arg);
+
   if (!have_l0) error->all(FLERR, "fix mps: keyword 'l0' (initial particle spacing) is required");
   // the HS source leaves wall rows without a source: their pressure needs
   // the dummies' hydrostatic extrapolation (doc/theory.md, "walls and HS")

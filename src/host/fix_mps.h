@@ -63,7 +63,6 @@ class FixMPS : public Fix, public mps::Exchange {
   void check_lost_particles();
   void update_gravity();
   double density_of(int i) const;
-  bool parse_switch(const char *keyword, const char *value);
   void report_step();
   int pack_forward(int n, int *list, double *buf);
   int forward_width() const { return static_cast<int>(fwd_scalars_.size() + 3 * fwd_vectors_.size()); }

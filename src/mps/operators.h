@@ -11,12 +11,22 @@ enum Kind : int {
   KIND_NONE = -1,   // not part of the MPS fluid (e.g. a DEM grain)
   KIND_FLUID = 0,   // moved by the MPS step
   KIND_WALL = 1,    // wall row: pressure solved, moved by the host (fix move) or fixed
-  KIND_DUMMY = 2    // behind the wall: fills the number density only
+  KIND_DUMMY = 2,   // behind the wall: fills the number density only
+  // atom of a solid body (DEM-MPS Models 1 and 4, SCHEMES.md 6.3): a PPE row
+  // like fluid of its own density, moved by the host's rigid-body integrator
+  KIND_SOLID = 3
 };
 
 // Whether particle j takes part in the pressure Laplacian and gradient:
-// fluid and wall particles do, dummies do not (SCHEMES.md 1.8).
-inline bool has_pressure(int kind) { return kind == KIND_FLUID || kind == KIND_WALL; }
+// fluid, wall and solid particles do, dummies do not (SCHEMES.md 1.8).
+inline bool has_pressure(int kind)
+{
+  return kind == KIND_FLUID || kind == KIND_WALL || kind == KIND_SOLID;
+}
+
+// Whether particle i obeys continuity in the PPE (gets a source): fluid and,
+// in the two-fluid PPE of SCHEMES.md 6.3 (eq. 3.2.13), solid particles.
+inline bool obeys_continuity(int kind) { return kind == KIND_FLUID || kind == KIND_SOLID; }
 
 class Operators {
  public:

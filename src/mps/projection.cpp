@@ -11,7 +11,7 @@ namespace mps {
 const char *PhaseTimes::name(int phase)
 {
   static const char *names[COUNT] = {"explicit", "neighbours", "density", "assembly", "solve",
-                                     "correction"};
+                                     "correction", "coupling"};
   return names[phase];
 }
 
@@ -110,7 +110,9 @@ void Projection::explicit_stage(ParticleView &p, Exchange &exchange, double dt, 
 // normal velocity up to the restitution e.  Fluid pairs share the impulse
 // equally (momentum conserved); walls and dummies do not move:
 //   du_i = (1 + e) m_j/(m_i + m_j) (u_ij . e_ij) e_ij,  u_ij . e_ij < 0
-// Applied to u* and x* before the number density (doc/theory.md).
+// A solid particle and a fluid one share it by mass (their densities); the
+// solid's share goes into its stabilising acceleration, since the host moves
+// it.  Applied to u* and x* before the number density (doc/theory.md).
 void Projection::collide(ParticleView &p, Exchange &exchange, double dt)
 {
   exchange.forward({}, {p.v});   // ghosts need u*, not u^k
@@ -120,25 +122,33 @@ void Projection::collide(ParticleView &p, Exchange &exchange, double dt)
   clear_shift(p.nall);
   std::vector<double> dv(3 * p.nlocal, 0.0);
   for (int i = 0; i < p.nlocal; ++i) {
-    if (p.kind[i] != KIND_FLUID) continue;
+    if (!obeys_continuity(p.kind[i])) continue;
+    const bool i_solid = p.kind[i] == KIND_SOLID;
     for (int k = list_.start[i]; k < list_.start[i + 1]; ++k) {
       if (list_.dist[k] >= limit) continue;
       const int j = list_.index[k];
+      if (i_solid && p.kind[j] != KIND_FLUID) continue;   // solid-solid: the DEM's
       const double *d = &list_.dx[3 * k];
       const double r = list_.dist[k];
       double approach = 0.0;   // (u_j - u_i) . e_ij
       for (int c = 0; c < dim; ++c) approach += (p.v[j][c] - p.v[i][c]) * d[c] / r;
       if (approach >= 0.0) continue;
-      const double share = p.kind[j] == KIND_FLUID ? 0.5 : 1.0;
+      double share = p.kind[j] == KIND_FLUID ? 0.5 : 1.0;
+      if (i_solid || p.kind[j] == KIND_SOLID) share = rho_of(p, j) / (rho_of(p, i) + rho_of(p, j));
       for (int c = 0; c < dim; ++c) dv[3 * i + c] += (1.0 + e) * share * approach * d[c] / r;
     }
   }
-  for (int i = 0; i < p.nlocal; ++i)
+  for (int i = 0; i < p.nlocal; ++i) {
+    if (p.kind[i] == KIND_SOLID) {
+      for (int c = 0; c < dim; ++c) solid_.stabiliser[3 * i + c] += dv[3 * i + c] / dt;
+      continue;
+    }
     for (int c = 0; c < dim; ++c) {
       p.v[i][c] += dv[3 * i + c];
       shift_buf_[3 * i + c] = dt * dv[3 * i + c];
       p.x[i][c] += dt * dv[3 * i + c];
     }
+  }
   forward_shift(p, exchange);
 }
 
@@ -200,6 +210,8 @@ void Projection::assemble(const ParticleView &p, double dt, long first)
       continue;
     }
     const double rho_i = rho_of(p, i);
+    DensityRow density;
+    if (p.rho) density = density_row(cfg_.density_form, list_, p.kind, p.rho, i, rho_ref, dim, n0);
     double diag = 0.0;
     double rhs_walls = 0.0;   // known parts of the dummies' pressures
     for (int k = list_.start[i]; k < list_.start[i + 1]; ++k) {
@@ -208,10 +220,8 @@ void Projection::assemble(const ParticleView &p, double dt, long first)
                                 dummy_column_[j] > -1.5;
       if (!has_pressure(p.kind[j]) && !linked_dummy) continue;
       double a = coefficient(list_.dist[k], list_.weight[k]);
-      if (p.rho) {   // SCHEMES.md 6.2: 1/rho inside the Laplacian
-        a *= cfg_.density_form == DensityForm::MEAN ? 2.0 * rho_ref / (rho_i + p.rho[j])
-                                                    : rho_ref / rho_i;
-      }
+      // SCHEMES.md 6.2, eq. 3.2.64: 1/rho inside the Laplacian
+      if (p.rho) a = density_weight(density, list_, k, a, p.rho[j], dim);
       diag += a;
       if (linked_dummy) {
         // P_j = P_wall + offset_j: the wall's column takes the coefficient
@@ -252,11 +262,11 @@ void Projection::assemble(const ParticleView &p, double dt, long first)
       // eq. 2.2, calibrated by 1/kappa.  Only fluid particles obey continuity:
       // a wall row gets no source, its pressure follows from its neighbours
       // (with dummy_pressure, the hydrostatic Neumann condition; doc/theory.md)
-      source = p.kind[i] == KIND_FLUID
-                   ? cfg_.source_relax * sc_.hs_scale * rate_[i] / (n0 * dt) : 0.0;
-      if (cfg_.pnd_mix > 0.0 && p.kind[i] == KIND_FLUID)   // Tanaka & Masunaga 2010, SCHEMES.md 2.5
+      const bool continuity = obeys_continuity(p.kind[i]);   // solids: eq. 3.2.13
+      source = continuity ? cfg_.source_relax * sc_.hs_scale * rate_[i] / (n0 * dt) : 0.0;
+      if (cfg_.pnd_mix > 0.0 && continuity)   // Tanaka & Masunaga 2010, SCHEMES.md 2.5
         source = (1.0 - cfg_.pnd_mix) * source + cfg_.pnd_mix * (n_i - n0) / (kappa * n0 * dt * dt);
-      if (sch.ecs && p.pnd_k && p.kind[i] == KIND_FLUID && p.pnd_k[i] >= 0.0) {
+      if (sch.ecs && p.pnd_k && continuity && p.pnd_k[i] >= 0.0) {
         // eq. 2.4 at time level k, with the same calibration as the source
         double alpha = (p.pnd_k[i] - n0) / (kappa * n0);
         if (sch.spp) alpha = std::max(alpha, 0.0);   // the SPP fills the support
@@ -268,6 +278,34 @@ void Projection::assemble(const ParticleView &p, double dt, long first)
     rows_.end_row(rho_ref * source + rhs_walls);
     solution_[row] = p.pressure[i];
   }
+}
+
+// Splits the scheme's pressure acceleration of particle i into its
+// consistent part, the Taylor gradient (P_j - P_i) (with GC when on), and
+// the rest, which is the P_hat / CMPS repulsion (SCHEMES.md 3.1: the
+// "artificial stabilising force" of the dissertation's figs. 4.5.4, 4.5.7).
+// DS's part is added by correct().
+void Projection::gradient_stats(const GradientInput &in, int i, const double *grad, double rho_i,
+                                double dt)
+{
+  (void) dt;
+  Scheme consistent = cfg_.scheme;
+  consistent.cmps = false;
+  consistent.ds = true;   // selects the Taylor difference; DS itself is not applied here
+  double taylor[3] = {0.0, 0.0, 0.0};
+  bool fell_back = false;
+  if (cfg_.scheme.taylor_gradient()) {
+    for (int d = 0; d < 3; ++d) taylor[d] = grad[d];
+  } else {
+    scheme_gradient(in, consistent, i, spp_of(i), taylor, &fell_back);
+  }
+  double p2 = 0.0, a2 = 0.0;
+  for (int d = 0; d < cfg_.dimension; ++d) {
+    p2 += taylor[d] * taylor[d];
+    a2 += (grad[d] - taylor[d]) * (grad[d] - taylor[d]);
+  }
+  stats_.pressure[i] = std::sqrt(p2) / rho_i;
+  stats_.artificial[i] = std::sqrt(a2) / rho_i;
 }
 
 // u = u* - dt/rho_i <grad P>_i with the gradient of the scheme: standard
@@ -295,15 +333,24 @@ void Projection::correct(ParticleView &p, Exchange &exchange, double dt, StepRep
     in.p_min = p_min_.data();
   }
   clear_shift(p.nall);
+  if (cfg_.stabiliser_stats) {
+    stats_.pressure.assign(nlocal, 0.0);
+    stats_.artificial.assign(nlocal, 0.0);
+  }
   long fallback = 0;
   for (int i = 0; i < nlocal; ++i) {
-    if (p.kind[i] != KIND_FLUID) continue;
+    if (!obeys_continuity(p.kind[i])) continue;
     double grad[3];
     bool fell_back = false;
     scheme_gradient(in, sch, i, spp_of(i), grad, &fell_back);
     fallback += fell_back;
     const double rho_i = rho_of(p, i);
+    // a solid's displacement is the host's to make: here it is the
+    // prediction DS compares against, and its acceleration the coupling's
     for (int d = 0; d < dim; ++d) shift_buf_[3 * i + d] = -dt * dt / rho_i * grad[d];
+    if (p.kind[i] == KIND_SOLID)
+      for (int d = 0; d < dim; ++d) solid_.pressure[3 * i + d] = -grad[d] / rho_i;
+    if (cfg_.stabiliser_stats) gradient_stats(in, i, grad, rho_i, dt);
   }
   report.n_gc_fallback = fallback;
   if (sch.ds) {
@@ -313,7 +360,16 @@ void Projection::correct(ParticleView &p, Exchange &exchange, double dt, StepRep
     ds_shift_.assign(3 * nlocal, 0.0);
     report.n_ds_pairs = ds_displacements(list_, p.kind, p.rho, nlocal, shift_buf_.data(),
                                          cfg_.alpha_ds * cfg_.l0, dim, ds_shift_.data());
-    for (int i = 0; i < 3 * nlocal; ++i) shift_buf_[i] += ds_shift_[i];
+    for (int i = 0; i < nlocal; ++i) {
+      double len2 = 0.0;
+      for (int d = 0; d < dim; ++d) {
+        shift_buf_[3 * i + d] += ds_shift_[3 * i + d];
+        len2 += ds_shift_[3 * i + d] * ds_shift_[3 * i + d];
+        if (p.kind[i] == KIND_SOLID) solid_.stabiliser[3 * i + d] += ds_shift_[3 * i + d] / (dt * dt);
+      }
+      if (cfg_.stabiliser_stats && obeys_continuity(p.kind[i]))
+        stats_.artificial[i] += std::sqrt(len2) / (dt * dt);
+    }
   }
   for (int i = 0; i < nlocal; ++i) {
     if (p.kind[i] != KIND_FLUID) continue;
@@ -351,6 +407,76 @@ void Projection::smooth_velocity(ParticleView &p, Exchange &exchange, double dt)
       p.x[i][c] += dt * du[3 * i + c];
     }
   forward_shift(p, exchange);
+}
+
+// Solid particles enter the PPE where the two-fluid step predicts them
+// (doc/coupling.md): the host's shift and velocity for each local one, the
+// same for the ghosts by forward communication.  Returns whether any local
+// particle is solid.  Their host positions and velocities are kept for
+// restore_solids().
+bool Projection::place_solids(ParticleView &p, Exchange &exchange)
+{
+  const int nall = p.nall, nlocal = p.nlocal;
+  bool any = false;
+  for (int i = 0; i < nall && !any; ++i) any = p.kind[i] == KIND_SOLID;
+  solid_.pressure.assign(3 * nlocal, 0.0);
+  solid_.viscous.assign(3 * nlocal, 0.0);
+  solid_.stabiliser.assign(3 * nlocal, 0.0);
+  int mine = any, everywhere = 0;
+  MPI_Allreduce(&mine, &everywhere, 1, MPI_INT, MPI_MAX, world_);
+  if (!everywhere) return false;   // every rank skips the exchanges below alike
+  solid_x_.assign(3 * nall, 0.0);
+  solid_v_.assign(3 * nall, 0.0);
+  solid_shift_.assign(3 * nall, 0.0);
+  solid_shift_rows_.resize(nall);
+  for (int i = 0; i < nall; ++i) {
+    solid_shift_rows_[i] = &solid_shift_[3 * i];
+    if (p.kind[i] != KIND_SOLID) continue;
+    for (int c = 0; c < 3; ++c) {
+      solid_x_[3 * i + c] = p.x[i][c];
+      solid_v_[3 * i + c] = p.v[i][c];
+    }
+  }
+  for (int i = 0; i < nlocal; ++i) {
+    if (p.kind[i] != KIND_SOLID) continue;
+    for (int c = 0; c < cfg_.dimension; ++c) {
+      if (p.solid_shift) solid_shift_[3 * i + c] = p.solid_shift[3 * i + c];
+      if (p.solid_velocity) p.v[i][c] = p.solid_velocity[3 * i + c];
+    }
+  }
+  exchange.forward({}, {solid_shift_rows_.data(), p.v});
+  for (int i = 0; i < nall; ++i)
+    if (p.kind[i] == KIND_SOLID)
+      for (int c = 0; c < cfg_.dimension; ++c) p.x[i][c] += solid_shift_[3 * i + c];
+  return true;
+}
+
+void Projection::restore_solids(ParticleView &p)
+{
+  if (solid_x_.size() != 3 * static_cast<size_t>(p.nall)) return;   // none placed
+  for (int i = 0; i < p.nall; ++i)
+    if (p.kind[i] == KIND_SOLID)
+      for (int c = 0; c < 3; ++c) {
+        p.x[i][c] = solid_x_[3 * i + c];
+        p.v[i][c] = solid_v_[3 * i + c];
+      }
+  solid_x_.clear();
+}
+
+// Viscous force on solid particles from their neighbours' velocities at the
+// PPE (eq. 1.4 on u), with the fluid's dynamic viscosity rho nu, so that a
+// fluid-solid pair exchanges equal and opposite viscous forces
+void Projection::solid_viscosity(ParticleView &p, Exchange &exchange)
+{
+  if (cfg_.nu <= 0.0) return;
+  exchange.forward({}, {p.v});
+  const double mu = cfg_.rho * cfg_.nu;
+  for (int i = 0; i < p.nlocal; ++i) {
+    if (p.kind[i] != KIND_SOLID) continue;
+    double lap[3];
+    ops_.laplacian(list_, p.v, i, lap);
+    for (int c = 0; c < cfg_.dimension; ++c) solid_.viscous[3 * i + c] = mu / rho_of(p, i) * lap[c];
+  }
 }
 
 // Each local dummy takes its nearest wall particle within re (SCHEMES.md 0,
@@ -413,9 +539,15 @@ StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, dou
   if (sch.ecs && (!p.pnd_k || !p.rate_k))
     throw Error("internal error: -ECS needs the host's pnd_k and rate_k arrays", true);
   PhaseClock clock(times_);
+  const bool solids = place_solids(p, exchange);
+  clock.lap(PhaseTimes::COUPLING);
   mark_included(p);
   build_neighbours(p.x, nlocal, nall, cfg_.dimension, kernel_, include_.data(), list_);
   clock.lap(PhaseTimes::NEIGHBOURS);
+  if (solids) {
+    solid_viscosity(p, exchange);
+    clock.lap(PhaseTimes::COUPLING);
+  }
   if (cfg_.collision_distance > 0.0) {
     collide(p, exchange, dt);   // forwards u* to the ghosts
     clock.lap(PhaseTimes::CORRECTION);
@@ -481,7 +613,7 @@ StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, dou
   // the matrix is symmetric unless rows are scaled by their own density
   // (and unless dummies borrow their walls' pressures: those columns have no
   // symmetric counterpart)
-  solver_->set_symmetric(!(p.rho && cfg_.density_form == DensityForm::ROW) && !cfg_.dummy_pressure);
+  solver_->set_symmetric(!(p.rho && cfg_.density_form != DensityForm::MEAN) && !cfg_.dummy_pressure);
   report.solve = solver_->solve(rows_, solution_);
   clock.skip();   // the solver timed its own two parts
   times_.seconds[PhaseTimes::ASSEMBLY] += report.solve.assembly_seconds;
@@ -489,6 +621,7 @@ StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, dou
   ++times_.steps;
   times_.iterations += report.solve.iterations;
   if (!report.solve.converged()) {
+    restore_solids(p);
     char msg[512];
     std::snprintf(msg, sizeof msg,
                   "pressure Poisson equation did not converge: %s after %d iterations "
@@ -512,6 +645,8 @@ StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, dou
 
   correct(p, exchange, dt, report);
   if (cfg_.xsph > 0.0) smooth_velocity(p, exchange, dt);
+  // the host's positions and velocities are the solids' level k of the next step
+  restore_solids(p);
   if (sch.ecs) measure_state(p);
 
   double max_speed2 = 0.0;
@@ -527,10 +662,12 @@ StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, dou
 
   double local_max = std::sqrt(max_speed2), global_max = 0.0;
   MPI_Allreduce(&local_max, &global_max, 1, MPI_DOUBLE, MPI_MAX, world_);
-  long counts[7] = {local_surface, local_fluid, report.n_ds_pairs, local_spp,
-                    report.n_gc_fallback, near_wall, near_wall_surface};
-  long total[7];
-  MPI_Allreduce(counts, total, 7, MPI_LONG, MPI_SUM, world_);
+  long local_solid = 0;
+  for (int i = 0; i < nlocal; ++i) local_solid += p.kind[i] == KIND_SOLID;
+  long counts[8] = {local_surface, local_fluid, report.n_ds_pairs, local_spp,
+                    report.n_gc_fallback, near_wall, near_wall_surface, local_solid};
+  long total[8];
+  MPI_Allreduce(counts, total, 8, MPI_LONG, MPI_SUM, world_);
   report.max_speed = global_max;
   report.max_courant = global_max * dt / cfg_.l0;
   report.n_surface = total[0];
@@ -540,6 +677,7 @@ StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, dou
   report.n_gc_fallback = total[4];
   report.n_near_wall = total[5];
   report.n_near_wall_surface = total[6];
+  report.n_solid = total[7];
   support_check_ = false;
   list_valid_ = true;
   clock.lap(PhaseTimes::CORRECTION);

@@ -15,6 +15,7 @@
 #include "mps/operators.h"
 #include "mps/pressure_solver.h"
 #include "mps/schemes.h"
+#include "mps/variable_density.h"
 
 namespace mps {
 
@@ -23,10 +24,6 @@ namespace mps {
 // source invents a tension; ALL: every particle; NONE: keep them.
 enum class NegativePressure { NEAR_SURFACE, ALL, NONE };
 
-// Multi-fluid PPE (SCHEMES.md 6.2): MEAN weights each pair by
-// 2/(rho_i + rho_j), which keeps the matrix symmetric; ROW divides row i by
-// rho_i, which does not (BiCGStab is then chosen).
-enum class DensityForm { MEAN, ROW };
 
 struct FluidConfig {
   int dimension = 2;
@@ -68,6 +65,10 @@ struct FluidConfig {
   // 2010, SCHEMES.md 2.5): the position feedback HS lacks; 0 = pure HS
   // (the host resolves a negative value: 0.1 with ECS, else 0)
   double pnd_mix = 0.0;
+  // per-particle split of the correction into its consistent pressure part
+  // and its stabilising part (P_hat / CMPS repulsion, DS), for the
+  // stab_ratio diagnostics of BENCHMARKS.md; off: costs nothing
+  bool stabiliser_stats = false;
 };
 
 // Host arrays, refreshed before each call (the host may reallocate them).
@@ -84,6 +85,32 @@ struct ParticleView {
   // host arrays that migrate with their atoms (needed only with -ECS)
   double *pnd_k = nullptr;
   double *rate_k = nullptr;
+  // solid particles (KIND_SOLID; doc/coupling.md): where and how fast the
+  // PPE sees each local one, as the displacement from its host position
+  // and the predicted velocity of the two-fluid step (eqs. 3.2.8, 3.2.15),
+  // 3 values per local particle; the projection puts them there, and back
+  // where the host has them when it returns.  nullptr: the host positions
+  // and velocities as they are.
+  const double *solid_shift = nullptr;
+  const double *solid_velocity = nullptr;
+};
+
+// What the projection gives each local solid particle: the acceleration it
+// would have had as fluid of its own density (the two-fluid correction,
+// eq. 3.2.10), split by origin, 3 per local particle (0 for the others).
+// The host turns them into forces m_i a on the atoms of its rigid bodies.
+struct SolidAccelerations {
+  std::vector<double> pressure;     // -<grad P>_i / rho_i of the scheme's gradient
+  std::vector<double> viscous;      // (rho nu / rho_i) <lap u>_i: the fluid's viscosity
+  std::vector<double> stabiliser;   // DS share / dt^2 and the collision impulse / dt
+};
+
+// |consistent pressure acceleration| and |stabilising acceleration| of each
+// local fluid and solid particle (FluidConfig::stabiliser_stats): the
+// quantities of BENCHMARKS.md's stab_ratio
+struct StabiliserStats {
+  std::vector<double> pressure;
+  std::vector<double> artificial;
 };
 
 // Copies fields of local particles to their ghost images.
@@ -96,8 +123,8 @@ class Exchange {
 
 // Wall time spent in each phase since the last reset (seconds, this rank).
 struct PhaseTimes {
-  enum Phase { EXPLICIT, NEIGHBOURS, DENSITY, ASSEMBLY, SOLVE, CORRECTION, COUNT };
-  double seconds[COUNT] = {0, 0, 0, 0, 0, 0};
+  enum Phase { EXPLICIT, NEIGHBOURS, DENSITY, ASSEMBLY, SOLVE, CORRECTION, COUPLING, COUNT };
+  double seconds[COUNT] = {0, 0, 0, 0, 0, 0, 0};
   long steps = 0;
   long iterations = 0;
   static const char *name(int phase);
@@ -117,6 +144,7 @@ struct StepReport {
   // (counted only in the step after request_support_check())
   long n_near_wall = 0;
   long n_near_wall_surface = 0;
+  long n_solid = 0;         // solid particles in the PPE
 };
 
 class Projection {
@@ -132,6 +160,13 @@ class Projection {
   void set_gravity(const double g[3]) { for (int d = 0; d < 3; ++d) cfg_.gravity[d] = g[d]; }
   const PhaseTimes &times() const { return times_; }
   void reset_times() { times_ = PhaseTimes(); }
+  // time the host spends on the coupling (force application, body sums)
+  void add_coupling_time(double seconds) { times_.seconds[PhaseTimes::COUPLING] += seconds; }
+  // the PPE density form a coupling style asks for (Model 4: GRADIENT)
+  void set_density_form(DensityForm form) { cfg_.density_form = form; }
+  // valid after projection_stage for the local particles of that call
+  const SolidAccelerations &solid_accelerations() const { return solid_; }
+  const StabiliserStats &stabiliser_stats() const { return stats_; }
   // the next projection counts the wall particles that lost their support
   void request_support_check() { support_check_ = true; }
 
@@ -163,6 +198,10 @@ class Projection {
   void smooth_velocity(ParticleView &p, Exchange &exchange, double dt);
   void measure_state(ParticleView &p);
   void link_dummies(const ParticleView &p, Exchange &exchange);
+  bool place_solids(ParticleView &p, Exchange &exchange);
+  void restore_solids(ParticleView &p);
+  void solid_viscosity(ParticleView &p, Exchange &exchange);
+  void gradient_stats(const GradientInput &in, int i, const double *grad, double rho_i, double dt);
   void dummy_pressures(ParticleView &p, Exchange &exchange);
 
   FluidConfig cfg_;
@@ -190,6 +229,12 @@ class Projection {
   std::vector<double> dummy_column_, dummy_offset_;
   std::vector<int> dummy_wall_;
   std::vector<int> gradient_kind_;   // kind, with linked dummies as walls
+  // solids placed for the PPE: their host positions and velocities, 3 per
+  // local+ghost particle, and the placement shift being forwarded
+  std::vector<double> solid_x_, solid_v_, solid_shift_;
+  std::vector<double *> solid_shift_rows_;
+  SolidAccelerations solid_;
+  StabiliserStats stats_;
   SparseRows rows_;
   std::vector<double> solution_;
   PhaseTimes times_;

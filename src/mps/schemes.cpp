@@ -240,13 +240,16 @@ long ds_displacements(const NeighbourList &list, const int *kind, const double *
   long pairs = 0;
   for (int i = 0; i < nlocal; ++i) {
     for (int c = 0; c < 3; ++c) out[3 * i + c] = 0.0;
-    if (kind[i] != KIND_FLUID) continue;
+    if (!obeys_continuity(kind[i])) continue;
+    const bool i_solid = kind[i] == KIND_SOLID;
     const double rho_i = rho ? rho[i] : 1.0;
     for (int k = list.start[i]; k < list.start[i + 1]; ++k) {
       const int j = list.index[k];
       if (kind[j] == KIND_NONE) continue;
+      // solid-solid pairs are the DEM's (the granular pair), not DS's
+      if (i_solid && kind[j] != KIND_FLUID) continue;
       const double *now = &list.dx[3 * k];
-      const bool j_moves = kind[j] == KIND_FLUID;
+      const bool j_moves = obeys_continuity(kind[j]);
       double pred[3] = {0.0, 0.0, 0.0};
       for (int c = 0; c < dimension; ++c)
         pred[c] = now[c] + (j_moves ? shift[3 * j + c] : 0.0) - shift[3 * i + c];

@@ -103,12 +103,13 @@ void scheme_gradient(const GradientInput &in, const Scheme &scheme, int i, const
 // P_hat_i = min(P_i, P_j over has_pressure neighbours, 0 if i has an SPP)
 double pressure_minimum(const GradientInput &in, int i, bool has_spp);
 
-// Dynamic Stabilization displacements of the local fluid particles
+// Dynamic Stabilization displacements of the local fluid and solid particles
 // (SCHEMES.md 3.2): shift holds the predicted (pressure) displacement of
 // every local+ghost particle, 3 per particle; out gets, per local particle,
 // the displacement that brings each close pair to the target distance,
 // shared by density (rho nullptr: one density) so that sum rho_i out_i = 0
-// over a closed set of fluid particles; returns the pairs seen from i.
+// over a closed set of fluid and solid particles; solid-solid pairs are left
+// to the DEM; returns the pairs seen from i.
 long ds_displacements(const NeighbourList &list, const int *kind, const double *rho, int nlocal,
                       const double *shift, double target, int dimension, double *out);
 

@@ -1,0 +1,258 @@
+// Solid particles in the projection (DEM-MPS Models 1 and 4, SCHEMES.md 6.3,
+// doc/coupling.md): they are rows of the two-fluid PPE at the positions and
+// velocities the host's predictor gives them, they are never moved by the
+// MPS step, and each gets the acceleration it would have had as fluid of its
+// own density.  Each property is paired with a contrast case that fails.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "mps/projection.h"
+#include "fields.h"
+#include "particle_set.h"
+
+using namespace mps;
+
+namespace {
+
+const double l0 = 0.01, dt = 1e-3, g = 9.81;
+
+// A 2D tank: fluid nx x ny on a floor and between two side walls (one wall
+// row, two dummy rows), open at the top; a square block of side `block`
+// particles, centred in x, its bottom `lift` rows above the floor, is solid.
+struct Tank {
+  ParticleSet s;
+  std::vector<int> kind;
+  std::vector<int> solid;   // indices of the solid particles
+};
+
+Tank tank(int nx, int ny, int block, int lift)
+{
+  Tank t;
+  const int x0 = (nx - block) / 2;
+  for (int j = -3; j < ny; ++j)
+    for (int i = -3; i < nx + 3; ++i) {
+      const bool outside = i < 0 || i >= nx || j < 0;
+      if (!outside) {
+        const bool in_block = i >= x0 && i < x0 + block && j >= lift && j < lift + block;
+        if (in_block) t.solid.push_back(t.s.n);
+        t.kind.push_back(in_block ? KIND_SOLID : KIND_FLUID);
+      } else {
+        const bool wall = i == -1 || i == nx || j == -1;
+        const bool inner = i >= -1 && i <= nx && j >= -1;
+        t.kind.push_back(wall && inner ? KIND_WALL : KIND_DUMMY);
+      }
+      t.s.add(i * l0, j * l0, 0.0);
+    }
+  return t;
+}
+
+FluidConfig tank_fluid(const char *scheme)
+{
+  FluidConfig cfg;
+  cfg.dimension = 2;
+  cfg.l0 = l0;
+  cfg.re = 2.1 * l0;
+  cfg.gravity[1] = -g;
+  cfg.rtol = 1e-12;
+  cfg.max_iterations = 10000;
+  std::string error;
+  EXPECT_TRUE(parse_scheme(scheme, cfg.scheme, error)) << error;
+  return cfg;
+}
+
+// One MPS step from rest of the tank, its block either fluid of density
+// rho_block or solid of that density.  A solid block is predicted by the
+// two-fluid step (velocity g dt, position dt^2 g lower, eqs. 3.2.8, 3.2.15)
+// unless `predict` is false.  Returns the pressures and, per particle of the
+// block, its pressure acceleration (solid: the coupling's; fluid: the
+// correction's, (u - u*)/dt).
+struct BlockStep {
+  std::vector<double> pressure, block_accel;
+};
+BlockStep block_step(const char *scheme, double rho_block, bool solid, bool predict)
+{
+  Tank t = tank(16, 20, 4, 6);
+  std::vector<int> kind = t.kind;
+  if (!solid)
+    for (int i : t.solid) kind[i] = KIND_FLUID;
+  Projection proj(tank_fluid(scheme), MPI_COMM_WORLD);
+  Fields f(t.s, kind);
+  std::vector<double> rho(t.s.n, 1000.0);
+  for (int i : t.solid) rho[i] = rho_block;
+  f.view.rho = rho.data();
+  std::vector<double> shift(3 * t.s.n, 0.0), velocity(3 * t.s.n, 0.0);
+  if (predict)
+    for (int i : t.solid) {
+      velocity[3 * i + 1] = -g * dt;
+      shift[3 * i + 1] = -g * dt * dt;
+    }
+  f.view.solid_shift = shift.data();
+  f.view.solid_velocity = velocity.data();
+  NoGhosts none;
+  proj.explicit_stage(f.view, none, dt);
+  proj.projection_stage(f.view, none, dt);
+  BlockStep r;
+  r.pressure = f.p;
+  for (int i : t.solid)
+    for (int c = 0; c < 2; ++c)
+      r.block_accel.push_back(solid ? proj.solid_accelerations().pressure[3 * i + c]
+                                    : (f.v[3 * i + c] - (c == 1 ? -g * dt : 0.0)) / dt);
+  return r;
+}
+
+double max_abs(const std::vector<double> &v)
+{
+  double m = 0.0;
+  for (double x : v) m = std::max(m, std::fabs(x));
+  return m;
+}
+
+double max_diff(const std::vector<double> &a, const std::vector<double> &b)
+{
+  double m = 0.0;
+  for (size_t k = 0; k < a.size(); ++k) m = std::max(m, std::fabs(a[k] - b[k]));
+  return m;
+}
+
+}  // namespace
+
+// A solid block in the two-fluid PPE is the same block of fluid of its
+// density (eq. 3.2.13): same pressures, and its coupling acceleration is the
+// correction that fluid would get.  Without the two-fluid predictor (the
+// block held still in the PPE while the water falls) the PPE is another one.
+TEST(SolidInPPE, SolidBlockIsFluidOfItsDensityToThePPE)
+{
+  for (const char *scheme : {"MPS", "MPS-HS", "MPS-HS-HL-ECS-GC"})
+    for (double rho_block : {1000.0, 2650.0}) {
+      const std::string what = std::string(scheme) + " rho " + std::to_string(rho_block);
+      BlockStep fluid = block_step(scheme, rho_block, false, true);
+      BlockStep solid = block_step(scheme, rho_block, true, true);
+      const double pscale = max_abs(fluid.pressure), ascale = max_abs(fluid.block_accel);
+      ASSERT_GT(pscale, 10.0) << what;
+      ASSERT_GT(ascale, 0.1 * g) << what;
+      EXPECT_LT(max_diff(solid.pressure, fluid.pressure), 1e-8 * pscale) << what;
+      EXPECT_LT(max_diff(solid.block_accel, fluid.block_accel), 1e-8 * ascale) << what;
+      BlockStep held = block_step(scheme, rho_block, true, false);
+      EXPECT_GT(max_diff(held.pressure, fluid.pressure), 0.05 * pscale)
+          << what << ": contrast, a block the PPE holds still";
+    }
+}
+
+// The MPS step never moves a solid particle: the host's positions and
+// velocities are back when the projection returns, while the fluid moved.
+TEST(SolidInPPE, SolidsStayWhereTheHostHasThem)
+{
+  Tank t = tank(12, 12, 4, 3);
+  Projection proj(tank_fluid("MPS-GC-DS"), MPI_COMM_WORLD);
+  std::vector<double> vel(3 * t.s.n, 0.0);
+  for (int i : t.solid) vel[3 * i] = 0.05;   // the body slides sideways
+  Fields f(t.s, t.kind, vel);
+  std::vector<double> shift(3 * t.s.n, 0.0), velocity(3 * t.s.n, 0.0);
+  for (int i : t.solid) {
+    velocity[3 * i] = 0.05;
+    velocity[3 * i + 1] = -g * dt;
+    shift[3 * i] = 0.05 * dt;
+    shift[3 * i + 1] = -g * dt * dt;
+  }
+  f.view.solid_shift = shift.data();
+  f.view.solid_velocity = velocity.data();
+  const ParticleSet before = t.s;
+  NoGhosts none;
+  proj.explicit_stage(f.view, none, dt);
+  StepReport rep = proj.projection_stage(f.view, none, dt);
+  EXPECT_EQ(rep.n_solid, static_cast<long>(t.solid.size()));
+  double moved_fluid = 0.0;
+  for (int i = 0; i < t.s.n; ++i) {
+    for (int c = 0; c < 3; ++c) {
+      const double dx = t.s.storage[3 * i + c] - before.storage[3 * i + c];
+      if (t.kind[i] == KIND_SOLID) {
+        EXPECT_EQ(dx, 0.0) << "solid particle " << i << " moved";
+        EXPECT_EQ(f.v[3 * i + c], vel[3 * i + c]) << "solid particle " << i << " velocity changed";
+      } else if (t.kind[i] == KIND_FLUID) {
+        moved_fluid = std::max(moved_fluid, std::fabs(dx));
+      }
+    }
+  }
+  EXPECT_GT(moved_fluid, 0.0);
+  // its pressure acceleration is finite and it is non-zero somewhere
+  double amax = 0.0;
+  for (int i : t.solid) amax = std::max(amax, std::fabs(proj.solid_accelerations().pressure[3 * i + 1]));
+  EXPECT_GT(amax, 0.0);
+  EXPECT_TRUE(std::isfinite(amax));
+}
+
+// eq. 3.2.64 on a lattice with a linear density rho = rho0 (1 + a y) and its
+// hydrostatic pressure P = rho0 g (y + a y^2 / 2): div(grad P / rho) = 0.
+// The density-gradient form gives zero (its operators are exact for these
+// fields on a lattice), the row form (1/rho_i) lap P does not; the mean form
+// is second-order close; with one density the three are the same.
+TEST(DensityGradientForm, VanishesOnAStratifiedHydrostaticField)
+{
+  const int n = 11, dim = 2;
+  ParticleSet s = ParticleSet::block(dim, n, n, 1, l0);
+  Kernel kernel(KernelType::Traditional, 2.1 * l0);
+  std::vector<int> include(s.n, 1), kind(s.n, KIND_FLUID);
+  NeighbourList list;
+  build_neighbours(s.x(), s.n, s.n, dim, kernel, include.data(), list);
+  const int centre = (n / 2) * n + n / 2;
+  double n0 = 0.0, lambda_n0 = 0.0;
+  for (int k = list.start[centre]; k < list.start[centre + 1]; ++k) {
+    n0 += list.weight[k];
+    lambda_n0 += list.dist[k] * list.dist[k] * list.weight[k];
+  }
+  const double c_std = 2.0 * dim / lambda_n0;   // eq. 1.4: 2d / (lambda n0)
+  auto residual = [&](DensityForm form, double a_rho) {
+    std::vector<double> rho(s.n), P(s.n);
+    double **x = s.x();
+    for (int i = 0; i < s.n; ++i) {
+      const double y = x[i][1];
+      rho[i] = 1000.0 * (1.0 + a_rho * y);
+      P[i] = 1000.0 * g * (y + 0.5 * a_rho * y * y);
+    }
+    const DensityRow row = density_row(form, list, kind.data(), rho.data(), centre, 1000.0, dim, n0);
+    double sum = 0.0;
+    for (int k = list.start[centre]; k < list.start[centre + 1]; ++k) {
+      const int j = list.index[k];
+      sum += density_weight(row, list, k, c_std * list.weight[k], rho[j], dim) * (P[j] - P[centre]);
+    }
+    return sum;   // rho_ref div(grad P / rho) at the centre, in Pa/m^2
+  };
+  const double a_rho = 20.0;   // the density doubles over 5 cm
+  const double scale = 1000.0 * g * a_rho;   // the row form's (rho_ref / rho) lap P, about
+  EXPECT_LT(std::fabs(residual(DensityForm::GRADIENT, a_rho)), 1e-9 * scale);
+  EXPECT_GT(std::fabs(residual(DensityForm::ROW, a_rho)), 0.3 * scale) << "contrast: no gradient term";
+  EXPECT_LT(std::fabs(residual(DensityForm::MEAN, a_rho)), 0.05 * scale);
+  for (DensityForm form : {DensityForm::MEAN, DensityForm::ROW})
+    EXPECT_NEAR(residual(form, 0.0), residual(DensityForm::GRADIENT, 0.0), 1e-9 * scale);
+}
+
+// A fluid particle that DS or the collision model pushes off a solid one
+// gives the solid the opposite momentum (its stabilising acceleration).
+TEST(SolidInPPE, StabilisersConserveMomentumWithSolids)
+{
+  for (const char *what : {"DS", "collision"}) {
+    ParticleSet s;
+    s.add(0.1, 0.1, 0.0);         // solid
+    s.add(0.1, 0.1 + l0, 0.0);   // fluid, falling onto it at 0.2 l0 per step
+    std::vector<int> kind = {KIND_SOLID, KIND_FLUID};
+    FluidConfig cfg = tank_fluid(std::string(what) == "DS" ? "MPS-DS" : "MPS");
+    cfg.gravity[1] = 0.0;
+    if (std::string(what) == "collision") cfg.collision_distance = 0.9;
+    Projection proj(cfg, MPI_COMM_WORLD);
+    const double speed = -0.2 * l0 / dt;
+    Fields f(s, kind, {0.0, 0.0, 0.0, 0.0, speed, 0.0});
+    const double rho[2] = {2650.0, 1000.0};
+    f.view.rho = rho;
+    NoGhosts none;
+    proj.explicit_stage(f.view, none, dt);
+    proj.projection_stage(f.view, none, dt);
+    const double fluid_impulse = rho[1] * (f.v[4] - speed);   // per unit volume
+    const double solid_impulse = rho[0] * proj.solid_accelerations().stabiliser[1] * dt;
+    EXPECT_GT(fluid_impulse, 0.0) << what << ": the fluid must be pushed back";
+    EXPECT_NEAR(fluid_impulse + solid_impulse, 0.0, 1e-12 * fluid_impulse) << what;
+    EXPECT_EQ(s.storage[1], 0.1) << what << ": the solid must not move";
+  }
+}
