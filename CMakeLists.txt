@@ -35,6 +35,7 @@ add_library(mpsdem_numerics STATIC
   src/mps/projection.cpp
   src/mps/schemes.cpp
   src/mps/variable_density.cpp
+  src/mps/bodies.cpp
   src/mps/petsc_runtime.cpp
   src/mps/h5_writer.cpp)
 target_include_directories(mpsdem_numerics PUBLIC src ${HDF5_C_INCLUDE_DIRS})
@@ -46,6 +47,7 @@ add_compile_options(-fmacro-prefix-map=${CMAKE_SOURCE_DIR}/=)
 
 set(MPSDEM_HOST_SOURCES
   src/host/fix_mps.cpp
+  src/host/fix_mps_solid.cpp
   src/host/compute_mps_probe.cpp
   src/host/compute_mps_front.cpp
   src/host/dump_mps_h5.cpp

@@ -9,6 +9,7 @@
 #include "input.h"
 #include "variable.h"
 
+#include "host/fix_mps_solid.h"
 #include "host/keywords.h"
 #include "mps/error.h"
 #include "mps/petsc_runtime.h"
@@ -18,7 +19,12 @@ using namespace FixConst;
 using mpsdem::format;
 
 namespace {
-enum { PERATOM_PRESSURE, PERATOM_DENSITY, PERATOM_SURFACE, PERATOM_RHO, PERATOM_COLUMNS };
+const char *density_form_name(mps::DensityForm form)
+{
+  return form == mps::DensityForm::MEAN ? "mean" : form == mps::DensityForm::ROW ? "row" : "gradient";
+}
+enum { PERATOM_PRESSURE, PERATOM_DENSITY, PERATOM_SURFACE, PERATOM_RHO, PERATOM_STAB_PRESSURE,
+       PERATOM_STAB_ARTIFICIAL, PERATOM_COLUMNS };
 enum { VEC_ITERATIONS, VEC_RESIDUAL, VEC_COURANT, VEC_SURFACE, VEC_SPEED, VEC_DS_PAIRS,
        VEC_SPP, VEC_GC_FALLBACK, VEC_SIZE };
 // values per atom in exchange buffers and restart files (after the count)
@@ -94,12 +100,12 @@ FixMPS::FixMPS(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
     msg += "\n";
     if (rho_per_atom_)
       msg += format("fix mps: density per atom from mass and radius (PPE density form %s)\n",
-                    cfg_.density_form == mps::DensityForm::MEAN ? "mean" : "row");
+                    density_form_name(cfg_.density_form));
     if (!rho_of_type_.empty()) {
       msg += "fix mps: density by type:";
       for (size_t t = 1; t < rho_of_type_.size(); ++t) msg += format(" %zu:%g", t, rho_of_type_[t]);
       msg += format(" (PPE density form %s, %s)\n",
-                    cfg_.density_form == mps::DensityForm::MEAN ? "mean" : "row",
+                    density_form_name(cfg_.density_form),
                     cfg_.density_form == mps::DensityForm::MEAN ? "symmetric, CG" : "nonsymmetric, BiCGStab");
     }
     if (screen) fputs(msg.c_str(), screen);
@@ -178,6 +184,7 @@ void FixMPS::parse_arguments(int narg, char **arg)
   });
   kw.add("rho/atom", 0, [&](char **) { rho_per_atom_ = true; });   // from mass and radius
   kw.add("ppe_density", 1, [&](char **v) {
+    density_form_given_ = true;
     const mps::DensityForm forms[] = {mps::DensityForm::MEAN, mps::DensityForm::ROW,
                                       mps::DensityForm::GRADIENT};
     cfg_.density_form = forms[kw.choice("ppe_density", v[0], {"mean", "row", "gradient"},
@@ -419,6 +426,8 @@ void FixMPS::post_run()
 // `set density` computes it, or the fix's rho
 double FixMPS::density_of(int i) const
 {
+  for (const FixMPSSolid *s : solids_)
+    if (atom->mask[i] & s->groupbit) return s->density();
   if (!rho_of_type_.empty()) return rho_of_type_[atom->type[i]];
   if (rho_per_atom_) {
     const double r = atom->radius[i];
@@ -445,13 +454,41 @@ void FixMPS::reset_dt()
   dt_mps_ = every_ * update->dt;
 }
 
-int FixMPS::kind_of(int i) const
+int FixMPS::kind_of_fluid_groups(int i) const
 {
   const int m = atom->mask[i];
   if (m & groupbit) return mps::KIND_FLUID;
   if (m & wall_bit_) return mps::KIND_WALL;
   if (m & dummy_bit_) return mps::KIND_DUMMY;
   return mps::KIND_NONE;
+}
+
+int FixMPS::kind_of(int i) const
+{
+  for (const FixMPSSolid *s : solids_)
+    if (atom->mask[i] & s->groupbit) return mps::KIND_SOLID;
+  return kind_of_fluid_groups(i);
+}
+
+void FixMPS::attach(FixMPSSolid *solid)
+{
+  if (std::find(solids_.begin(), solids_.end(), solid) == solids_.end()) solids_.push_back(solid);
+  // Model 4's PPE carries the density-gradient term (eq. 3.2.64)
+  if (solid->model() == 4 && !density_form_given_) {
+    cfg_.density_form = mps::DensityForm::GRADIENT;
+    projection_->set_density_form(cfg_.density_form);
+    if (comm->me == 0) {
+      const char *msg = "fix mps: PPE density form gradient (eq. 3.2.64, nonsymmetric, BiCGStab) "
+                        "for the Model 4 solids\n";
+      if (screen) fputs(msg, screen);
+      if (logfile) fputs(msg, logfile);
+    }
+  }
+}
+
+void FixMPS::detach(FixMPSSolid *solid)
+{
+  solids_.erase(std::remove(solids_.begin(), solids_.end(), solid), solids_.end());
 }
 
 void FixMPS::refresh_view()
@@ -470,7 +507,8 @@ void FixMPS::refresh_view()
   view_.pnd_k = pnd_k_;
   view_.rate_k = rate_k_;
   view_.rho = nullptr;
-  if (!rho_of_type_.empty() || rho_per_atom_) {
+  view_.solid_shift = view_.solid_velocity = nullptr;
+  if (!rho_of_type_.empty() || rho_per_atom_ || !solids_.empty()) {
     rho_.resize(nall);
     for (int i = 0; i < nall; ++i) rho_[i] = density_of(i);
     view_.rho = rho_.data();
@@ -502,7 +540,16 @@ void FixMPS::stage_explicit()
 void FixMPS::stage_projection()
 {
   refresh_view();
+  if (!solids_.empty()) {
+    // where the two-fluid step predicts the solids (doc/coupling.md)
+    solid_shift_.assign(3 * atom->nlocal, 0.0);
+    solid_velocity_.assign(3 * atom->nlocal, 0.0);
+    for (FixMPSSolid *s : solids_) s->predict(gravity(), dt_mps_, solid_shift_, solid_velocity_);
+    view_.solid_shift = solid_shift_.data();
+    view_.solid_velocity = solid_velocity_.data();
+  }
   last_ = projection_->projection_stage(view_, *this, dt_mps_);
+  for (FixMPSSolid *s : solids_) s->take(projection_->solid_accelerations());
   neighbour_build_seen_ = (long) neighbor->lastcall;
   nall_seen_ = atom->nlocal + atom->nghost;
 }
@@ -525,6 +572,14 @@ void FixMPS::post_force(int)
     peratom_[i][PERATOM_DENSITY] = density_[i];
     peratom_[i][PERATOM_SURFACE] = surface_[i];
     peratom_[i][PERATOM_RHO] = density_of(i);
+  }
+  if (cfg_.stabiliser_stats) {
+    const mps::StabiliserStats &st = projection_->stabiliser_stats();
+    for (int i = 0; i < atom->nlocal; ++i) {
+      const bool have = static_cast<int>(st.pressure.size()) == atom->nlocal;
+      peratom_[i][PERATOM_STAB_PRESSURE] = have ? st.pressure[i] : 0.0;
+      peratom_[i][PERATOM_STAB_ARTIFICIAL] = have ? st.artificial[i] : 0.0;
+    }
   }
   // once per run: a wall whose dummy rows do not cover re leaves the fluid
   // next to it with a cut support, flagged free surface (P = 0)
@@ -664,6 +719,7 @@ int FixMPS::unpack_exchange(int nlocal, double *buf)
   peratom_[nlocal][PERATOM_DENSITY] = buf[1];
   peratom_[nlocal][PERATOM_SURFACE] = buf[2];
   peratom_[nlocal][PERATOM_RHO] = 0.0;   // filled at the next MPS step
+  peratom_[nlocal][PERATOM_STAB_PRESSURE] = peratom_[nlocal][PERATOM_STAB_ARTIFICIAL] = 0.0;
   return STATE_VALUES;
 }
 

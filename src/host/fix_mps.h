@@ -51,7 +51,16 @@ class FixMPS : public Fix, public mps::Exchange {
   const double *number_density() const { return density_; }
   const double *free_surface() const { return surface_; }
   int kind_of(int i) const;
+  // the kind from the fluid, wall and dummy groups alone (no solids)
+  int kind_of_fluid_groups(int i) const;
   double l0() const { return cfg_.l0; }
+  int every() const { return every_; }
+  const double *gravity() const { return projection_->config().gravity; }
+
+  // for fix mps/solid: the solids coupled to this fluid
+  void attach(class FixMPSSolid *solid);
+  void detach(class FixMPSSolid *solid);
+  void add_coupling_time(double seconds) { projection_->add_coupling_time(seconds); }
 
  private:
   void parse_arguments(int narg, char **arg);
@@ -73,6 +82,9 @@ class FixMPS : public Fix, public mps::Exchange {
   std::string petsc_options_;
   int every_ = 1;
   bool dummy_pressure_given_ = false;
+  bool density_form_given_ = false;
+  std::vector<class FixMPSSolid *> solids_;
+  std::vector<double> solid_shift_, solid_velocity_;   // the solids' predictor, 3 per local atom
   double courant_limit_ = 0.5;
   int wall_bit_ = 0, dummy_bit_ = 0;
   std::string gravity_var_[3];     // equal-style variable names, "" = constant

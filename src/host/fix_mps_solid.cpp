@@ -1,0 +1,555 @@
+// fix mps/solid: host glue of the DEM-MPS coupling, Models 1 and 4.  The
+// numerics (solid rows of the PPE, rigid-body sums, contact time) live in
+// src/mps; this file maps atoms to bodies, holds each atom's hydrodynamic
+// force over the DEM sub-steps, keeps the per-atom state with its atoms and
+// checks the setup.
+#include "host/fix_mps_solid.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "host/fix_mps.h"
+#include "host/keywords.h"
+#include "mps/neighbours.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using mpsdem::format;
+
+namespace {
+// per-atom columns: held force, its pressure part, its stabilising part
+enum { F_TOTAL = 0, F_PRESSURE = 3, F_STABILISER = 6, FORCE_COLUMNS = 9 };
+constexpr int START_COLUMNS = 6;   // x, v at the start of the window
+constexpr int STATE_VALUES = FORCE_COLUMNS + START_COLUMNS;
+enum { VEC_FHYDRO = 0, VEC_FCONTACT = 3, VEC_SIZE = 6 };
+}  // namespace
+
+FixMPSSolid::FixMPSSolid(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
+{
+  if (narg < 4)
+    error->all(FLERR, "fix mps/solid needs the ID of the fix mps it couples to: "
+                      "fix ID solid-group mps/solid fluid-fix-ID rho 2700 ...");
+  fluid_id_ = arg[3];
+  parse_arguments(narg, arg);
+  const int ifix = mpsdem::find_fix(modify, fluid_id_.c_str());
+  if (ifix < 0 || std::strcmp(modify->fix[ifix]->style, "mps") != 0)
+    mpsdem::fail_all(error, FLERR, format("fix mps/solid: '%s' is not the ID of a fix mps; define the "
+                                          "fluid with fix mps first and name its ID here",
+                                          fluid_id_.c_str()));
+  fluid_ = static_cast<FixMPS *>(modify->fix[ifix]);
+  if (!atom->rmass_flag)
+    error->all(FLERR, "fix mps/solid needs per-atom masses (atom_style sphere, granular or a "
+                      "hybrid with them)");
+  if (!body_by_atom_ && !atom->molecule_flag)
+    error->all(FLERR, "fix mps/solid: 'body molecule' (the default) needs molecule IDs: use "
+                      "atom_style hybrid sphere bond (LAMMPS) or hybrid granular molecular "
+                      "(LIGGGHTS) and set them with 'set ... mol', or give 'body atom' for "
+                      "one-atom grains");
+  if (model_ == 4 && body_by_atom_)
+    error->all(FLERR, "fix mps/solid: model 4 puts a contact sphere in each body: use 'body "
+                      "molecule'");
+  if (model_ == 4 && contact_group_.empty())
+    error->all(FLERR, "fix mps/solid: model 4 needs 'contact group-ID', the group of the "
+                      "bodies' contact spheres (one host granular sphere per body)");
+
+  time_integrate = 0;
+  peratom_flag = 1;
+  size_peratom_cols = FORCE_COLUMNS;
+  peratom_freq = 1;
+  vector_flag = 1;
+  size_vector = VEC_SIZE;
+  array_flag = 1;
+  size_array_cols = mps::BODY_COLUMNS;
+  global_freq = 1;
+  extvector = 0;
+  extarray = 0;
+  restart_peratom = 1;
+
+  grow_arrays(atom->nmax);
+  atom->add_callback(0);
+  atom->add_callback(1);
+  for (int i = 0; i < atom->nmax; ++i) {
+    for (int k = 0; k < FORCE_COLUMNS; ++k) force_[i][k] = 0.0;
+    for (int k = 0; k < START_COLUMNS; ++k) start_[i][k] = 0.0;
+  }
+  index_bodies();
+  size_array_rows = bodies_.count();
+  if (bodies_.count() == 0)
+    mpsdem::fail_all(error, FLERR, format("fix mps/solid: group '%s' has no atoms; create the "
+                                          "solid atoms before the fix", group->names[igroup]));
+  fluid_->attach(this);
+  if (comm->me == 0) {
+    const std::string msg = format(
+        "fix mps/solid: model %d (%s), %d bodies by %s, solid density %g, coupled to fix %s\n",
+        model_, model_ == 1 ? "two-fluid, contacts between cluster atoms" : "improved two-fluid, "
+        "contacts on one sphere per body", bodies_.count(), body_by_atom_ ? "atom" : "molecule ID",
+        rho_, fluid_id_.c_str());
+    if (screen) fputs(msg.c_str(), screen);
+    if (logfile) fputs(msg.c_str(), logfile);
+  }
+}
+
+FixMPSSolid::~FixMPSSolid()
+{
+  // the fluid fix may have been deleted first
+  const int ifix = mpsdem::find_fix(modify, fluid_id_.c_str());
+  if (ifix >= 0 && modify->fix[ifix] == fluid_) fluid_->detach(this);
+  atom->delete_callback(id, 0);
+  atom->delete_callback(id, 1);
+  memory->destroy(force_);
+  memory->destroy(start_);
+}
+
+void FixMPSSolid::parse_arguments(int narg, char **arg)
+{
+  mpsdem::Keywords kw(error, "fix mps/solid");
+  kw.add("model", 1, [&](char **v) {
+    model_ = kw.integer("model", v[0]);
+    if (model_ != 1 && model_ != 4)
+      kw.fail(format("model %d: this style makes Models 1 (two-fluid) and 4 (improved "
+                     "two-fluid); use model 1 or model 4", model_));
+  });
+  kw.add("rho", 1, [&](char **v) {
+    rho_ = kw.number("rho", v[0]);
+    if (rho_ <= 0.0)
+      kw.fail(format("solid density rho %g must be positive, e.g. rho 2650", rho_));
+  });
+  kw.add("body", 1, [&](char **v) {
+    body_by_atom_ = kw.choice("body", v[0], {"molecule", "atom"},
+                              "molecule: atoms of one molecule ID are one body; atom: every "
+                              "atom its own body") == 1;
+  });
+  kw.add("contact", 1, [&](char **v) { contact_group_ = v[0]; });
+  kw.add("hertz", 2, [&](char **v) {
+    youngs_ = kw.in_range("hertz E", v[0], 0.0, INFINITY, true, false, "");
+    poisson_ = kw.in_range("hertz nu", v[1], -1.0, 0.5, true, false, "");
+  });
+  kw.parse(4, narg, arg);
+  if (rho_ < 0.0)
+    error->all(FLERR, "fix mps/solid: keyword 'rho' (the solid density) is required, e.g. rho 2700");
+}
+
+int FixMPSSolid::setmask()
+{
+  return POST_FORCE | END_OF_STEP;
+}
+
+long FixMPSSolid::body_key(int i) const
+{
+  return body_by_atom_ ? static_cast<long>(atom->tag[i]) : static_cast<long>(atom->molecule[i]);
+}
+
+// bodies present anywhere: the solid atoms and, for Model 4, the contact spheres
+void FixMPSSolid::index_bodies()
+{
+  std::vector<long> keys;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->mask[i] & groupbit) keys.push_back(body_key(i));
+  bodies_.build(keys, world);
+}
+
+void FixMPSSolid::init()
+{
+  const int ifix = mpsdem::find_fix(modify, fluid_id_.c_str());
+  if (ifix < 0 || modify->fix[ifix] != fluid_)
+    mpsdem::fail_all(error, FLERR, format("fix mps/solid: fix mps '%s' was deleted; define it again, "
+                                          "then this fix", fluid_id_.c_str()));
+  const int me = mpsdem::find_fix(modify, id);
+  if (me < ifix)
+    error->all(FLERR, "fix mps/solid must be defined after its fix mps (the force of an MPS step "
+                      "is computed in fix mps's post_force)");
+  if (!contact_group_.empty()) {
+    const int ig = group->find(contact_group_.c_str());
+    if (ig < 0)
+      mpsdem::fail_all(error, FLERR, format("fix mps/solid: contact group '%s' does not exist",
+                                            contact_group_.c_str()));
+    contact_bit_ = group->bitmask[ig];
+  }
+  // solids are neither fluid, wall nor dummy
+  int clash = 0, any = 0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if ((atom->mask[i] & groupbit) && fluid_->kind_of_fluid_groups(i) != mps::KIND_NONE) clash = 1;
+  MPI_Allreduce(&clash, &any, 1, MPI_INT, MPI_MAX, world);
+  if (any)
+    error->all(FLERR, "fix mps/solid: an atom of the solid group is also in the fluid, wall or "
+                      "dummy group of fix mps; make the groups disjoint");
+  check_integrators();
+}
+
+// every atom of a body must be moved by a host integrator (rigid fixes, or
+// nve/sphere for one-atom grains): the package never moves solids
+void FixMPSSolid::check_integrators()
+{
+  int moved = 0;
+  for (int k = 0; k < modify->nfix; ++k) {
+    Fix *f = modify->fix[k];
+    if (f == this || f == fluid_) continue;
+    if (f->time_integrate) moved |= f->groupbit;
+  }
+  long loose = 0;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const bool ours = (atom->mask[i] & groupbit) || (contact_bit_ && (atom->mask[i] & contact_bit_));
+    if (ours && !(atom->mask[i] & moved)) ++loose;
+  }
+  long total = 0;
+  MPI_Allreduce(&loose, &total, 1, MPI_LONG, MPI_SUM, world);
+  if (total > 0)
+    mpsdem::fail_all(error, FLERR, format(
+        "fix mps/solid: %ld atoms of the solid bodies are not integrated by any host fix; add a "
+        "rigid-body integrator for the group, e.g. 'fix rigid/small solids rigid/small molecule' "
+        "(LAMMPS), 'fix rigid solids rigid molecule' (LIGGGHTS), or 'fix nve/sphere' for "
+        "one-atom grains", total));
+}
+
+void FixMPSSolid::setup(int vflag)
+{
+  std::vector<long> before;
+  const int nbody = bodies_.count();
+  index_bodies();
+  if (bodies_.count() != nbody)
+    mpsdem::fail_all(error, FLERR, format("fix mps/solid: the solid group now holds %d bodies, not the "
+                                          "%d the fix was defined with; define the fix again",
+                                          bodies_.count(), nbody));
+  check_bodies();
+  if (!overlap_checked_) check_overlap();
+  overlap_checked_ = true;
+  check_dem_step();
+  // the window of the next MPS step starts now, unless a run ended inside one
+  if (!have_start_ || update->ntimestep % fluid_->every() == 0) record_window_start();
+  post_force(vflag);
+  update_bodies();
+}
+
+// body sizes: the atoms of a body sit on the fluid's lattice (spacing l0),
+// and a Model 4 body has exactly one contact sphere
+void FixMPSSolid::check_bodies()
+{
+  const int nbody = bodies_.count();
+  const double l0 = fluid_->l0();
+  std::vector<long> local(2 * nbody, 0), count(2 * nbody, 0);   // MPS atoms, contact spheres
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const bool solid = atom->mask[i] & groupbit;
+    const bool contact = contact_bit_ && (atom->mask[i] & contact_bit_);
+    if (!solid && !contact) continue;
+    const int b = bodies_.row(body_key(i));
+    if (b < 0) {
+      if (contact)
+        mpsdem::fail_one(error, FLERR, format("fix mps/solid: contact sphere (atom %ld) belongs to "
+                                              "molecule %ld, which has no solid atoms",
+                                              (long) atom->tag[i], body_key(i)));
+      continue;
+    }
+    local[2 * b + (solid ? 0 : 1)] += 1;
+  }
+  MPI_Allreduce(local.data(), count.data(), 2 * nbody, MPI_LONG, MPI_SUM, world);
+  if (model_ == 4) {
+    for (int b = 0; b < nbody; ++b)
+      if (count[2 * b + 1] != 1)
+        mpsdem::fail_all(error, FLERR, format(
+            "fix mps/solid: body %ld (molecule ID) has %ld contact spheres in group '%s'; a Model 4 "
+            "body needs exactly one: create it at the body's centre with its diameter, in the "
+            "same molecule and rigid body", bodies_.key(b), count[2 * b + 1], contact_group_.c_str()));
+  }
+  // nearest atom of the same body, over local and ghost atoms
+  const int nall = atom->nlocal + atom->nghost;
+  std::vector<int> include(nall, 0);
+  for (int i = 0; i < nall; ++i) include[i] = (atom->mask[i] & groupbit) != 0;
+  mps::Kernel kernel(mps::KernelType::Traditional, 1.5 * l0);
+  mps::NeighbourList list;
+  mps::build_neighbours(atom->x, atom->nlocal, nall, domain->dimension, kernel, include.data(), list);
+  long bad = 0, example = -1;
+  double example_dist = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!include[i]) continue;
+    const int b = bodies_.row(body_key(i));
+    if (b < 0 || count[2 * b] < 2) continue;   // one-atom bodies have no spacing
+    double nearest = -1.0;
+    for (int k = list.start[i]; k < list.start[i + 1]; ++k) {
+      const int j = list.index[k];
+      if (body_key(j) != body_key(i)) continue;
+      if (nearest < 0.0 || list.dist[k] < nearest) nearest = list.dist[k];
+    }
+    if (nearest < 0.0 || std::fabs(nearest - l0) > 1e-3 * l0) {
+      ++bad;
+      example = body_key(i);
+      example_dist = nearest;
+    }
+  }
+  long total = 0;
+  MPI_Allreduce(&bad, &total, 1, MPI_LONG, MPI_SUM, world);
+  if (total > 0) {
+    long ex = -1;
+    MPI_Allreduce(&example, &ex, 1, MPI_LONG, MPI_MAX, world);
+    mpsdem::fail_all(error, FLERR, format(
+        "fix mps/solid: %ld solid atoms are not l0 = %g from their nearest atom of the same body "
+        "(e.g. in body %ld%s); build the bodies on the fluid's lattice, e.g. by setting the type "
+        "and molecule of the fluid lattice atoms inside each body (set region ... type ... mol ...)",
+        total, l0, ex, example == ex && example_dist > 0.0 ? format(": %g", example_dist).c_str()
+                                                            : ": none within 1.5 l0"));
+  }
+}
+
+// at the start: no fluid atom inside a body (closer than l0/2 to a solid atom)
+void FixMPSSolid::check_overlap()
+{
+  const double l0 = fluid_->l0();
+  const int nall = atom->nlocal + atom->nghost;
+  std::vector<int> include(nall, 0);
+  for (int i = 0; i < nall; ++i)
+    include[i] = (atom->mask[i] & groupbit) || fluid_->kind_of_fluid_groups(i) == mps::KIND_FLUID;
+  mps::Kernel kernel(mps::KernelType::Traditional, 0.5 * l0);
+  mps::NeighbourList list;
+  mps::build_neighbours(atom->x, atom->nlocal, nall, domain->dimension, kernel, include.data(), list);
+  long inside = 0;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!include[i] || (atom->mask[i] & groupbit)) continue;
+    for (int k = list.start[i]; k < list.start[i + 1]; ++k)
+      if (atom->mask[list.index[k]] & groupbit) {
+        ++inside;
+        break;
+      }
+  }
+  long total = 0;
+  MPI_Allreduce(&inside, &total, 1, MPI_LONG, MPI_SUM, world);
+  if (total > 0)
+    mpsdem::fail_all(error, FLERR, format(
+        "fix mps/solid: %ld fluid atoms lie closer than l0/2 = %g to solid atoms at the start: the "
+        "bodies were created on top of the water; turn the fluid atoms inside each body into solid "
+        "atoms (set region ... type ...) or delete them before the run", total, 0.5 * l0));
+}
+
+// DEM step against the Hertz contact time of two bodies (doc/coupling.md,
+// "choosing N"): warn above t_c / 20
+void FixMPSSolid::check_dem_step()
+{
+  if (youngs_ <= 0.0) {
+    if (comm->me == 0 && update->first_update == 0)
+      error->message(FLERR, "fix mps/solid: DEM step not checked against the contact stiffness "
+                            "(give 'hertz E nu' to check it)");
+    return;
+  }
+  // the lightest body and the radius of its contact atoms
+  double m_min = 0.0, r_max = 0.0;
+  for (int b = 0; b < bodies_.count(); ++b) {
+    const double m = table_.empty() ? 0.0 : table_[b * mps::BODY_COLUMNS + mps::BODY_MASS];
+    if (m > 0.0 && (m_min == 0.0 || m < m_min)) m_min = m;
+  }
+  const int cbit = model_ == 4 ? contact_bit_ : groupbit;
+  double r_local = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->mask[i] & cbit) r_local = std::max(r_local, atom->radius ? atom->radius[i] : 0.0);
+  MPI_Allreduce(&r_local, &r_max, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (m_min <= 0.0) {   // before the first body table: sum the masses now
+    update_bodies();
+    for (int b = 0; b < bodies_.count(); ++b) {
+      const double m = table_[b * mps::BODY_COLUMNS + mps::BODY_MASS];
+      if (m > 0.0 && (m_min == 0.0 || m < m_min)) m_min = m;
+    }
+  }
+  if (r_max <= 0.0 || m_min <= 0.0) return;
+  const double *g = fluid_->gravity();
+  const double gmag = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+  // a body falling its own diameter, at least: the contact time varies as v^(-1/5)
+  const double speed = std::max(std::sqrt(2.0 * gmag * 2.0 * r_max), 1e-3);
+  const double tc = mps::hertz_contact_time(0.5 * m_min, 0.5 * r_max,
+                                            mps::hertz_modulus(youngs_, poisson_), speed);
+  const double dt = update->dt;
+  if (comm->me == 0) {
+    const std::string msg = format(
+        "fix mps/solid: Hertz contact time %.3g s (lightest body %.3g, contact radius %.3g, impact "
+        "speed %.3g); DEM step %.3g = t_c/%.3g, MPS step every %d DEM steps\n",
+        tc, m_min, r_max, speed, dt, tc / dt, fluid_->every());
+    if (screen) fputs(msg.c_str(), screen);
+    if (logfile) fputs(msg.c_str(), logfile);
+    if (dt > tc / 20.0)
+      error->warning(FLERR, format("fix mps/solid: the DEM step %.3g is above t_c/20 = %.3g for the "
+                                   "contact stiffness E = %g: contacts are resolved with fewer than "
+                                   "20 steps; reduce the timestep and raise 'every' of fix mps to "
+                                   "keep the MPS step (doc/coupling.md)",
+                                   dt, tc / 20.0, youngs_).c_str());
+  }
+}
+
+void FixMPSSolid::record_window_start()
+{
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    for (int c = 0; c < 3; ++c) {
+      start_[i][c] = atom->x[i][c];
+      start_[i][3 + c] = atom->v[i][c];
+    }
+  }
+  have_start_ = true;
+}
+
+// two-fluid predictor (eqs. 3.2.8, 3.2.15): u* = u + dt g, x* = x + dt u*
+// from the state at the start of the window; as a shift from where the host
+// has the atom now (minimum image: the atom may have crossed a periodic face)
+void FixMPSSolid::predict(const double gravity[3], double dt_mps, std::vector<double> &shift,
+                          std::vector<double> &velocity)
+{
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    double d[3];
+    for (int c = 0; c < 3; ++c) {
+      const double u = start_[i][3 + c] + dt_mps * gravity[c];
+      velocity[3 * i + c] = u;
+      d[c] = start_[i][c] + dt_mps * u - atom->x[i][c];
+    }
+    domain->minimum_image(d[0], d[1], d[2]);
+    for (int c = 0; c < 3; ++c) shift[3 * i + c] = d[c];
+    if (domain->dimension == 2) shift[3 * i + 2] = velocity[3 * i + 2] = 0.0;
+  }
+}
+
+// F_i = m_i a_i with the two-fluid accelerations: held from now on
+void FixMPSSolid::take(const mps::SolidAccelerations &acc)
+{
+  const double t0 = MPI_Wtime();
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const double m = atom->rmass[i];
+    for (int c = 0; c < 3; ++c) {
+      const double p = acc.pressure[3 * i + c], s = acc.stabiliser[3 * i + c];
+      force_[i][F_TOTAL + c] = m * (p + acc.viscous[3 * i + c] + s);
+      force_[i][F_PRESSURE + c] = m * p;
+      force_[i][F_STABILISER + c] = m * s;
+    }
+  }
+  fluid_->add_coupling_time(MPI_Wtime() - t0);
+}
+
+void FixMPSSolid::post_force(int)
+{
+  const double t0 = MPI_Wtime();
+  double **f = atom->f;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->mask[i] & groupbit)
+      for (int c = 0; c < 3; ++c) f[i][c] += force_[i][F_TOTAL + c];
+  fluid_->add_coupling_time(MPI_Wtime() - t0);
+}
+
+void FixMPSSolid::end_of_step()
+{
+  if (update->ntimestep % fluid_->every() == 0) record_window_start();
+  update_bodies();
+}
+
+// the per-body table from the atoms as the host has them at the end of the step
+void FixMPSSolid::update_bodies()
+{
+  const double t0 = MPI_Wtime();
+  const int nlocal = atom->nlocal;
+  std::vector<int> row(nlocal, -1), mps_atom(nlocal, 0);
+  std::vector<double> x(3 * nlocal), v(3 * nlocal), w(3 * nlocal, 0.0), fh(3 * nlocal, 0.0),
+      ft(3 * nlocal);
+  for (int i = 0; i < nlocal; ++i) {
+    const bool solid = atom->mask[i] & groupbit;
+    const bool contact = contact_bit_ && (atom->mask[i] & contact_bit_);
+    if (!solid && !contact) continue;
+    row[i] = bodies_.row(body_key(i));
+    mps_atom[i] = solid;
+    double unwrapped[3];
+    domain->unmap(atom->x[i], atom->image[i], unwrapped);
+    for (int c = 0; c < 3; ++c) {
+      x[3 * i + c] = unwrapped[c];
+      v[3 * i + c] = atom->v[i][c];
+      if (atom->omega) w[3 * i + c] = atom->omega[i][c];
+      if (solid) fh[3 * i + c] = force_[i][F_TOTAL + c];
+      ft[3 * i + c] = atom->f[i][c];
+    }
+  }
+  mps::BodyAtoms atoms;
+  atoms.n = nlocal;
+  atoms.row = row.data();
+  atoms.mass = atom->rmass;
+  atoms.x = x.data();
+  atoms.v = v.data();
+  atoms.omega = w.data();
+  atoms.f_hydro = fh.data();
+  atoms.f_total = ft.data();
+  atoms.mps = mps_atom.data();
+  mps::body_table(atoms, bodies_.count(), fluid_->gravity(), domain->dimension, world, table_);
+  for (double &t : totals_) t = 0.0;
+  const int nbody = bodies_.count();
+  for (int b = 0; b < nbody; ++b)
+    for (int c = 0; c < 3; ++c) {
+      totals_[VEC_FHYDRO + c] += table_[b * mps::BODY_COLUMNS + mps::BODY_FHYDRO + c] / nbody;
+      totals_[VEC_FCONTACT + c] += table_[b * mps::BODY_COLUMNS + mps::BODY_FCONTACT + c] / nbody;
+    }
+  fluid_->add_coupling_time(MPI_Wtime() - t0);
+}
+
+double FixMPSSolid::compute_vector(int n)
+{
+  return n >= 0 && n < VEC_SIZE ? totals_[n] : 0.0;
+}
+
+double FixMPSSolid::compute_array(int i, int j)
+{
+  if (i < 0 || i >= bodies_.count() || j < 0 || j >= mps::BODY_COLUMNS || table_.empty()) return 0.0;
+  return table_[static_cast<size_t>(i) * mps::BODY_COLUMNS + j];
+}
+
+// ---- per-atom state: migration and restart -------------------------------------
+
+void FixMPSSolid::grow_arrays(int nmax)
+{
+  memory->grow(force_, nmax, FORCE_COLUMNS, "mps/solid:force");
+  memory->grow(start_, nmax, START_COLUMNS, "mps/solid:start");
+  array_atom = force_;
+}
+
+void FixMPSSolid::copy_arrays(int i, int j, int)
+{
+  for (int k = 0; k < FORCE_COLUMNS; ++k) force_[j][k] = force_[i][k];
+  for (int k = 0; k < START_COLUMNS; ++k) start_[j][k] = start_[i][k];
+}
+
+int FixMPSSolid::pack_exchange(int i, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < FORCE_COLUMNS; ++k) buf[m++] = force_[i][k];
+  for (int k = 0; k < START_COLUMNS; ++k) buf[m++] = start_[i][k];
+  return m;
+}
+
+int FixMPSSolid::unpack_exchange(int nlocal, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < FORCE_COLUMNS; ++k) force_[nlocal][k] = buf[m++];
+  for (int k = 0; k < START_COLUMNS; ++k) start_[nlocal][k] = buf[m++];
+  return m;
+}
+
+int FixMPSSolid::pack_restart(int i, double *buf)
+{
+  buf[0] = STATE_VALUES + 1;   // values stored for this atom, including this count
+  pack_exchange(i, buf + 1);
+  return STATE_VALUES + 1;
+}
+
+void FixMPSSolid::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int k = 0; k < nth; ++k) m += static_cast<int>(extra[nlocal][m]);
+  unpack_exchange(nlocal, &extra[nlocal][m + 1]);
+  have_start_ = true;   // the window of the MPS step in progress came back
+}
+
+int FixMPSSolid::size_restart(int)
+{
+  return STATE_VALUES + 1;
+}
+
+int FixMPSSolid::maxsize_restart()
+{
+  return STATE_VALUES + 1;
+}
+
+double FixMPSSolid::memory_usage()
+{
+  return static_cast<double>(atom->nmax) * STATE_VALUES * sizeof(double) +
+         static_cast<double>(table_.capacity()) * sizeof(double);
+}

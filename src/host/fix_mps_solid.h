@@ -1,0 +1,83 @@
+// fix mps/solid: solid bodies in the MPS fluid, DEM-MPS Models 1 and 4
+// (doc/fix_mps_solid.rst, doc/coupling.md).
+#pragma once
+
+#include "host/compat.h"
+
+#include <string>
+#include <vector>
+
+#include "mps/bodies.h"
+#include "mps/projection.h"
+
+namespace LAMMPS_NS {
+
+class FixMPS;
+
+class FixMPSSolid : public Fix {
+ public:
+  FixMPSSolid(class LAMMPS *, int, char **);
+  ~FixMPSSolid() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void post_force(int) override;
+  void end_of_step() override;
+
+  double compute_vector(int) override;
+  double compute_array(int, int) override;
+
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+  double memory_usage() override;
+
+  // for fix mps
+  int model() const { return model_; }
+  double density() const { return rho_; }
+  // the two-fluid predictor of the MPS step that ends now (doc/coupling.md):
+  // each local solid atom's shift from its host position and its velocity
+  void predict(const double gravity[3], double dt_mps, std::vector<double> &shift,
+               std::vector<double> &velocity);
+  // the accelerations the projection gave the local atoms: the new forces
+  void take(const mps::SolidAccelerations &acc);
+  int contact_bit() const { return contact_bit_; }
+
+ private:
+  void parse_arguments(int narg, char **arg);
+  long body_key(int i) const;
+  void index_bodies();
+  void check_integrators();
+  void check_bodies();
+  void check_overlap();
+  void check_dem_step();
+  void record_window_start();
+  void apply_forces();
+  void update_bodies();
+
+  FixMPS *fluid_ = nullptr;
+  std::string fluid_id_;
+  int model_ = 1;
+  double rho_ = -1.0;
+  bool body_by_atom_ = false;        // body atom: every atom its own body (grains)
+  std::string contact_group_;
+  int contact_bit_ = 0;
+  double youngs_ = -1.0, poisson_ = 0.25;   // hertz E nu: for the DEM-step check only
+  bool overlap_checked_ = false;
+
+  mps::BodyIndex bodies_;
+  std::vector<double> table_;        // per body, mps::BodyColumn
+  double totals_[6] = {0, 0, 0, 0, 0, 0};   // mean hydrodynamic and contact force per body
+
+  // per-atom state (migrates with atoms, in restart files)
+  double **force_ = nullptr;         // held hydrodynamic force, then its pressure and stabilising parts
+  double **start_ = nullptr;         // x and v at the start of the MPS step's window
+  bool have_start_ = false;
+};
+
+}  // namespace LAMMPS_NS
