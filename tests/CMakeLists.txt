@@ -87,3 +87,18 @@ file(GLOB MPSDEM_CASE_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/cases/*.cmake)
 foreach(f ${MPSDEM_CASE_TESTS})
   include(${f})
 endforeach()
+
+# solids in the water (fix mps/solid, Models 1 and 4): one rigid body in a tank
+foreach(test momentum parity restart)
+  foreach(host lammps liggghts)
+    add_test(NAME coupling_${test}_${host}
+             COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/coupling/check.py ${test} ${host})
+    list(APPEND MPSDEM_COUPLING_TESTS coupling_${test}_${host})
+  endforeach()
+endforeach()
+# the longer ones on one host each (both pass on both)
+add_test(NAME coupling_neutral_lammps COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/coupling/check.py neutral lammps)
+add_test(NAME coupling_sinking_liggghts COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/coupling/check.py sinking liggghts)
+add_test(NAME coupling_model4_lammps COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/coupling/check.py model4 lammps)
+set_tests_properties(${MPSDEM_COUPLING_TESTS} coupling_neutral_lammps coupling_sinking_liggghts
+  coupling_model4_lammps PROPERTIES ENVIRONMENT "${MPSDEM_ENV}" TIMEOUT 600)

@@ -1,6 +1,7 @@
 #include "host/dump_mps_h5.h"
 
 #include "host/fix_mps.h"
+#include "host/fix_mps_solid.h"
 #include "mps/error.h"
 
 using namespace LAMMPS_NS;
@@ -60,7 +61,8 @@ void DumpMPSH5::write()
   const double *p = fix_->pressure(), *n = fix_->number_density(), *s = fix_->free_surface();
 
   x_.clear(); v_.clear(); pressure_.clear(); density_.clear();
-  type_.clear(); surface_.clear(); id_.clear();
+  type_.clear(); surface_.clear(); id_.clear(); force_.clear();
+  const std::vector<FixMPSSolid *> &solids = fix_->solids();
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     for (int d = 0; d < 3; ++d) {
@@ -72,6 +74,11 @@ void DumpMPSH5::write()
     type_.push_back(atom->type[i]);
     surface_.push_back(s[i] > 0.5 ? 1 : 0);
     id_.push_back(static_cast<std::int64_t>(atom->tag[i]));
+    double f[3] = {0.0, 0.0, 0.0};
+    for (const FixMPSSolid *s : solids)
+      if (mask[i] & s->groupbit)
+        for (int d = 0; d < 3; ++d) f[d] = s->hydro_force(i)[d];
+    for (int d = 0; d < 3; ++d) force_.push_back(f[d]);
   }
 
   mps::Snapshot snap;
@@ -83,6 +90,8 @@ void DumpMPSH5::write()
   snap.type = type_.data();
   snap.surface = surface_.data();
   snap.id = id_.data();
+  snap.with_force = !solids.empty();   // the same fixes on every rank
+  snap.force = force_.data();
 
   const double time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
   try {

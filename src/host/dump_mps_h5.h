@@ -39,6 +39,7 @@ class DumpMPSH5 : public Dump {
   std::vector<double> x_, v_, pressure_, density_;
   std::vector<int> type_, surface_;
   std::vector<std::int64_t> id_;
+  std::vector<double> force_;   // hydrodynamic force of solid atoms (fix mps/solid)
 };
 
 }  // namespace LAMMPS_NS

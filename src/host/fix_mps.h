@@ -60,6 +60,7 @@ class FixMPS : public Fix, public mps::Exchange {
   // for fix mps/solid: the solids coupled to this fluid
   void attach(class FixMPSSolid *solid);
   void detach(class FixMPSSolid *solid);
+  const std::vector<class FixMPSSolid *> &solids() const { return solids_; }
   void add_coupling_time(double seconds) { projection_->add_coupling_time(seconds); }
 
  private:

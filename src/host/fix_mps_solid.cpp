@@ -10,6 +10,7 @@
 
 #include "host/fix_mps.h"
 #include "host/keywords.h"
+#include "mps/error.h"
 #include "mps/neighbours.h"
 
 using namespace LAMMPS_NS;
@@ -48,6 +49,9 @@ FixMPSSolid::FixMPSSolid(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg
   if (model_ == 4 && body_by_atom_)
     error->all(FLERR, "fix mps/solid: model 4 puts a contact sphere in each body: use 'body "
                       "molecule'");
+  if (model_ == 1 && !contact_group_.empty())
+    error->all(FLERR, "fix mps/solid: 'contact' names the contact spheres of model 4; model 1 "
+                      "bodies collide through their cluster atoms");
   if (model_ == 4 && contact_group_.empty())
     error->all(FLERR, "fix mps/solid: model 4 needs 'contact group-ID', the group of the "
                       "bodies' contact spheres (one host granular sphere per body)");
@@ -256,9 +260,14 @@ void FixMPSSolid::check_bodies()
   for (int i = 0; i < nall; ++i) include[i] = (atom->mask[i] & groupbit) != 0;
   mps::Kernel kernel(mps::KernelType::Traditional, 1.5 * l0);
   mps::NeighbourList list;
-  mps::build_neighbours(atom->x, atom->nlocal, nall, domain->dimension, kernel, include.data(), list);
   long bad = 0, example = -1;
   double example_dist = 0.0;
+  try {
+    mps::build_neighbours(atom->x, atom->nlocal, nall, domain->dimension, kernel, include.data(), list);
+  } catch (const mps::Error &) {
+    bad = 1;   // two solid atoms at one place: not a lattice either
+    list.start.assign(atom->nlocal + 1, 0);
+  }
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!include[i]) continue;
     const int b = bodies_.row(body_key(i));
@@ -299,8 +308,14 @@ void FixMPSSolid::check_overlap()
     include[i] = (atom->mask[i] & groupbit) || fluid_->kind_of_fluid_groups(i) == mps::KIND_FLUID;
   mps::Kernel kernel(mps::KernelType::Traditional, 0.5 * l0);
   mps::NeighbourList list;
-  mps::build_neighbours(atom->x, atom->nlocal, nall, domain->dimension, kernel, include.data(), list);
   long inside = 0;
+  int coincident = 0;   // a fluid and a solid atom at the same place: the search stops there
+  try {
+    mps::build_neighbours(atom->x, atom->nlocal, nall, domain->dimension, kernel, include.data(), list);
+  } catch (const mps::Error &) {
+    coincident = 1;
+    list.start.assign(atom->nlocal + 1, 0);
+  }
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!include[i] || (atom->mask[i] & groupbit)) continue;
     for (int k = list.start[i]; k < list.start[i + 1]; ++k)
@@ -310,12 +325,16 @@ void FixMPSSolid::check_overlap()
       }
   }
   long total = 0;
+  int any_coincident = 0;
   MPI_Allreduce(&inside, &total, 1, MPI_LONG, MPI_SUM, world);
-  if (total > 0)
+  MPI_Allreduce(&coincident, &any_coincident, 1, MPI_INT, MPI_MAX, world);
+  if (total > 0 || any_coincident)
     mpsdem::fail_all(error, FLERR, format(
-        "fix mps/solid: %ld fluid atoms lie closer than l0/2 = %g to solid atoms at the start: the "
-        "bodies were created on top of the water; turn the fluid atoms inside each body into solid "
-        "atoms (set region ... type ...) or delete them before the run", total, 0.5 * l0));
+        "fix mps/solid: %s closer than l0/2 = %g to solid atoms at the start: the bodies were "
+        "created on top of the water; turn the fluid atoms inside each body into solid atoms "
+        "(set region ... type ...) or delete them before the run",
+        any_coincident ? "fluid atoms sit at the positions of solid atoms, or" :
+                         format("%ld fluid atoms lie", total).c_str(), 0.5 * l0));
 }
 
 // DEM step against the Hertz contact time of two bodies (doc/coupling.md,

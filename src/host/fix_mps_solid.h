@@ -47,6 +47,8 @@ class FixMPSSolid : public Fix {
   // the accelerations the projection gave the local atoms: the new forces
   void take(const mps::SolidAccelerations &acc);
   int contact_bit() const { return contact_bit_; }
+  // the held hydrodynamic force of local atom i (3 values)
+  const double *hydro_force(int i) const { return force_[i]; }
 
  private:
   void parse_arguments(int narg, char **arg);

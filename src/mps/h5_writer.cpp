@@ -195,6 +195,7 @@ void H5Writer::write(std::int64_t step, double time, const Snapshot &local)
     dataset("type", H5T_STD_I32LE, H5T_NATIVE_INT, 1, local.type);
     dataset("surface", H5T_STD_I32LE, H5T_NATIVE_INT, 1, local.surface);
     dataset("id", H5T_STD_I64LE, H5T_NATIVE_INT64, 1, local.id);
+    if (local.with_force) dataset("hydro_force", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3, local.force);
   } catch (const Error &) {
     file.abandon();
     throw;
@@ -206,7 +207,7 @@ void H5Writer::write(std::int64_t step, double time, const Snapshot &local)
   file.abandon();   // closed above
 
   // the index lists every snapshot; rank 0 writes it, everyone learns the outcome
-  entries_.push_back({step, time, total});
+  entries_.push_back({step, time, total, local.with_force});
   int ok = 1;
   if (rank_ == 0) {
     try {
@@ -250,6 +251,12 @@ void H5Writer::write_xdmf() const
                  "     <DataItem Dimensions=\"%lld 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s/v</DataItem>\n"
                  "    </Attribute>\n",
                  N, path.c_str());
+    if (e.with_force)
+      std::fprintf(fp,
+                   "    <Attribute Name=\"hydro_force\" AttributeType=\"Vector\" Center=\"Node\">\n"
+                   "     <DataItem Dimensions=\"%lld 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s/hydro_force</DataItem>\n"
+                   "    </Attribute>\n",
+                   N, path.c_str());
     const struct { const char *name, *number; int precision; } scalars[] = {
         {"pressure", "Float", 8}, {"density", "Float", 8}, {"type", "Int", 4},
         {"surface", "Int", 4}, {"id", "Int", 8}};

@@ -22,6 +22,10 @@ struct Snapshot {
   const int *type = nullptr;
   const int *surface = nullptr;      // 1 on the free surface, else 0
   const std::int64_t *id = nullptr;
+  // hydrodynamic force on solid atoms (fix mps/solid), 3 per particle, zero
+  // for the others; written when with_force, which must be the same on every rank
+  bool with_force = false;
+  const double *force = nullptr;
 };
 
 // Writes /step_<N> groups into one HDF5 file and rewrites the companion
@@ -47,6 +51,7 @@ class H5Writer {
     std::int64_t step;
     double time;
     long long count;
+    bool with_force;
   };
   void write_xdmf() const;
 

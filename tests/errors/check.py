@@ -46,10 +46,67 @@ run         {steps}
 """
 
 
+# the tank with a disc of solid atoms (molecule 1) and a contact sphere
+# (molecule 1, type 5), coupled by fix mps/solid {solid}
+BODY = """
+units       si
+dimension   2
+boundary    f f p
+atom_style  {astyle}
+atom_modify map array sort 0 0.0
+region      box block -0.04 0.24 -0.04 0.3 -0.005 0.005 units box
+create_box  5 box
+lattice     sq 0.01 origin 0.5 0.5 0.0
+region      water block 0 0.2 0 0.15 -0.005 0.005 units box
+region      wallring block -0.01 0.21 -0.01 0.2 -0.005 0.005 units box
+region      inner block 0 0.2 0 0.3 -0.005 0.005 side out units box
+region      wall intersect 2 wallring inner
+region      dumbox block -0.04 0.24 -0.04 0.2 -0.005 0.005 units box
+region      notwall block -0.01 0.21 -0.01 0.3 -0.005 0.005 side out units box
+region      dummy intersect 2 dumbox notwall
+create_atoms 1 region water
+create_atoms 2 region wall
+create_atoms 3 region dummy
+region      disc cylinder z 0.1 0.07 0.03 -0.005 0.005 units box
+{body}
+set         group all diameter 0.01
+set         group all density 1000
+group       water type 1
+group       wall type 2
+group       dummy type 3
+group       solid type 4
+group       contact type 5
+group       body type 4 5
+neighbor    0.005 bin
+neigh_modify delay 0 every 1 check yes binsize 0.02
+timestep    {dt}
+{ghost}
+fix         water water mps l0 0.01 rho 1000 nu 1e-6 gravity 0 -9.81 0 wall wall dummy dummy
+fix         cyl solid mps/solid water {solid}
+{rigid_fix}
+run         {steps}
+"""
+# the disc made of the water atoms inside it; its contact sphere
+ON_LATTICE = "set region disc type 4\nset type 4 mol 1"
+SPHERE = "create_atoms 5 single 0.1 0.07 0.0 units box\nset type 5 mol 1"
+BODY_HOSTS = {
+    "lammps": {"astyle": "hybrid sphere bond", "rigid": "fix move body rigid/small molecule",
+               "ghost": "comm_modify cutoff 0.1"},
+    "liggghts": {"astyle": "hybrid granular molecular", "rigid": "fix move body rigid molecule",
+                 "ghost": ""},
+}
+
+
 def case(name, expect, extra="", dt="1e-3", steps=20, fgroup="water", pre="", post="", g="-9.81",
          top="0.3", hosts=("lammps",)):
     return dict(name=name, expect=expect, extra=extra, dt=dt, steps=steps, fgroup=fgroup, pre=pre,
                 post=post, g=g, top=top, hosts=hosts)
+
+
+def body_case(name, expect, solid="rho 2650", body=ON_LATTICE, rigid=True, dt="1e-3", steps=3,
+              sphere=True, hosts=("lammps", "liggghts")):
+    return dict(name=name, expect=expect, solid=solid, body=body + ("\n" + SPHERE if sphere else ""),
+                rigid=rigid, dt=dt, steps=steps, hosts=hosts, base="body")
 
 
 CASES = [
@@ -81,11 +138,31 @@ CASES = [
 ]
 
 
+CASES += [
+    body_case("solid group without an integrator", "are not integrated by any host fix", rigid=False),
+    body_case("solid atoms off the fluid's lattice", "are not l0 = 0.01 from their nearest atom",
+              body="delete_atoms region disc\nlattice sq 0.008 origin 0.5 0.5 0.0\n"
+                   "create_atoms 4 region disc\nset type 4 mol 1\nlattice sq 0.01 origin 0.5 0.5 0.0"),
+    body_case("solid atoms on top of the water", "closer than l0/2 = 0.005 to solid atoms at the start",
+              body="create_atoms 4 region disc\nset type 4 mol 1"),
+    body_case("Model 4 body without a contact sphere", "has 0 contact spheres",
+              solid="rho 2650 model 4 contact contact", sphere=False),
+    body_case("solid density not positive", "solid density rho -5 must be positive", solid="rho -5"),
+    body_case("solid density missing", "keyword 'rho' (the solid density) is required", solid="model 1"),
+    body_case("fluid fix unknown", "'nowater' is not the ID of a fix mps",
+              solid="rho 2650", hosts=("lammps",)),
+]
+CASES[-1]["fluid"] = "nowater"
+
 # inputs that run but deserve a warning: (name, expected text, case kwargs)
 WARNINGS = [
     case("dummy rows too few for re", "the dummy rows probably do not cover re = 2.1 l0",
          steps=3, pre="region deep block INF INF INF -0.01 INF INF units box\ndelete_atoms region deep",
          hosts=("lammps", "liggghts")),
+]
+WARNINGS += [
+    body_case("DEM step too large for the contact stiffness", "is above t_c/20",
+              solid="rho 2650 hertz 1e6 0.25", dt="5e-3"),
 ]
 NO_WARNING = [
     case("dummy rows enough for re", "dummy rows probably do not cover", steps=3),
@@ -96,7 +173,15 @@ NO_WARNING = [
 
 def run_case(c, host, work):
     """Runs one case on one host; returns the launcher's exit code and output."""
-    text = BASE.format(**{k: v for k, v in c.items() if k not in ("name", "expect", "hosts")})
+    if c.get("base") == "body":
+        h = BODY_HOSTS[host]
+        text = BODY.format(astyle=h["astyle"], ghost=h["ghost"], rigid_fix=h["rigid"] if c["rigid"] else "",
+                           body=c["body"], solid=c["solid"], dt=c["dt"],
+                           steps=c["steps"])
+        if c.get("fluid"):
+            text = text.replace("mps/solid water", "mps/solid " + c["fluid"])
+    else:
+        text = BASE.format(**{k: v for k, v in c.items() if k not in ("name", "expect", "hosts")})
     path = os.path.join(work, "in.case")
     with open(path, "w") as f:
         f.write(text)
