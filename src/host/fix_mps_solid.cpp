@@ -421,13 +421,18 @@ void FixMPSSolid::predict(const double gravity[3], double dt_mps, std::vector<do
   }
 }
 
-// F_i = m_i a_i with the two-fluid accelerations: held from now on
+// F_i = (M / N) a_i with the two-fluid accelerations, M the body's mass and
+// N its solid atoms: the body's acceleration is the mean of its atoms' a_i
+// (PMS, SCHEMES.md 6.1) whichever of its atoms carries the mass (the contact
+// sphere may, doc/coupling.md); held from now on
 void FixMPSSolid::take(const mps::SolidAccelerations &acc)
 {
   const double t0 = MPI_Wtime();
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(atom->mask[i] & groupbit)) continue;
-    const double m = atom->rmass[i];
+    const int b = bodies_.row(body_key(i));
+    const double *t = &table_[static_cast<size_t>(b) * mps::BODY_COLUMNS];
+    const double m = t[mps::BODY_ATOMS] > 0.0 ? t[mps::BODY_MASS] / t[mps::BODY_ATOMS] : atom->rmass[i];
     for (int c = 0; c < 3; ++c) {
       const double p = acc.pressure[3 * i + c], s = acc.stabiliser[3 * i + c];
       force_[i][F_TOTAL + c] = m * (p + acc.viscous[3 * i + c] + s);
