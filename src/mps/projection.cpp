@@ -138,6 +138,12 @@ void Projection::collide(ParticleView &p, Exchange &exchange, double dt)
       for (int c = 0; c < dim; ++c) dv[3 * i + c] += (1.0 + e) * share * approach * d[c] / r;
     }
   }
+  if (cfg_.stabiliser_stats) {   // the collision model is a stabiliser too
+    collision_accel_.assign(p.nlocal, 0.0);
+    for (int i = 0; i < p.nlocal; ++i)
+      collision_accel_[i] = std::sqrt(dv[3 * i] * dv[3 * i] + dv[3 * i + 1] * dv[3 * i + 1] +
+                                      dv[3 * i + 2] * dv[3 * i + 2]) / dt;
+  }
   for (int i = 0; i < p.nlocal; ++i) {
     if (p.kind[i] == KIND_SOLID) {
       for (int c = 0; c < dim; ++c) solid_.stabiliser[3 * i + c] += dv[3 * i + c] / dt;
@@ -350,7 +356,10 @@ void Projection::correct(ParticleView &p, Exchange &exchange, double dt, StepRep
     for (int d = 0; d < dim; ++d) shift_buf_[3 * i + d] = -dt * dt / rho_i * grad[d];
     if (p.kind[i] == KIND_SOLID)
       for (int d = 0; d < dim; ++d) solid_.pressure[3 * i + d] = -grad[d] / rho_i;
-    if (cfg_.stabiliser_stats) gradient_stats(in, i, grad, rho_i, dt);
+    if (cfg_.stabiliser_stats) {
+      gradient_stats(in, i, grad, rho_i, dt);
+      if (collision_accel_.size() == static_cast<size_t>(nlocal)) stats_.artificial[i] += collision_accel_[i];
+    }
   }
   report.n_gc_fallback = fallback;
   if (sch.ds) {
@@ -540,6 +549,7 @@ StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, dou
     throw Error("internal error: -ECS needs the host's pnd_k and rate_k arrays", true);
   PhaseClock clock(times_);
   const bool solids = place_solids(p, exchange);
+  collision_accel_.clear();
   clock.lap(PhaseTimes::COUPLING);
   mark_included(p);
   build_neighbours(p.x, nlocal, nall, cfg_.dimension, kernel_, include_.data(), list_);

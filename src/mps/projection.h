@@ -235,6 +235,7 @@ class Projection {
   std::vector<double *> solid_shift_rows_;
   SolidAccelerations solid_;
   StabiliserStats stats_;
+  std::vector<double> collision_accel_;   // |collision dv| / dt per local particle (stats only)
   SparseRows rows_;
   std::vector<double> solution_;
   PhaseTimes times_;
