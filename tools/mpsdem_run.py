@@ -36,7 +36,7 @@ def prepare_rundir(case, tag):
         shutil.rmtree(run)
     os.makedirs(run)
     for name in os.listdir(src):
-        if name.startswith("in.") or name.endswith(".data"):
+        if name.startswith(("in.", "pre.", "dem.")) or name.endswith(".data"):
             shutil.copy(os.path.join(src, name), run)
     return run
 
@@ -46,7 +46,8 @@ def run_lammps(host, np, infile, variables, rundir, log="log.mps"):
     cmd = mpirun_prefix(np) + [launcher(host), "-in", infile, "-log", log, "-echo", "none",
                                "-screen", "none"]
     # the examples include ${potentials}/..., by default relative to examples/<case>
-    variables = dict(variables, potentials=os.path.join(ROOT, "potentials"))
+    # and may pick the host's own commands by ${host} (e.g. include dem.${host})
+    variables = dict(variables, potentials=os.path.join(ROOT, "potentials"), host=host)
     for key, value in variables.items():
         cmd += ["-var", key, str(value)]
     env = dict(os.environ)
