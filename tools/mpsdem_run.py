@@ -10,13 +10,29 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BUILD = os.environ.get("MPSDEM_BUILD", os.path.join(ROOT, "build"))
 LAUNCHERS = {"lammps": "lmp_mps", "liggghts": "liggghts_mps"}
+# the hosts' own executables (Debian: /usr/bin), for inputs without the package's styles
+PLAIN_HOSTS = {"lammps": "lmp", "liggghts": "liggghts"}
 
 
-def launcher(host):
+def launcher(host, plain=False):
+    if plain:
+        path = shutil.which(PLAIN_HOSTS[host]) or os.path.join("/usr/bin", PLAIN_HOSTS[host])
+        if not os.path.exists(path):
+            sys.exit(f"mpsdem: the plain host executable {PLAIN_HOSTS[host]} is not installed")
+        return path
     path = os.path.join(BUILD, "bin", LAUNCHERS[host])
     if not os.path.exists(path):
         sys.exit(f"mpsdem: {path} not found; build first with 'make build'")
     return path
+
+
+def case_input(infile, host):
+    """A case's input file: one name, or one per host ({"lammps": ..., "liggghts": ...})."""
+    if isinstance(infile, dict):
+        if host not in infile:
+            sys.exit(f"mpsdem: this case has no input for host {host}")
+        return infile[host]
+    return infile
 
 
 def mpirun_prefix(np):
@@ -41,9 +57,10 @@ def prepare_rundir(case, tag):
     return run
 
 
-def run_lammps(host, np, infile, variables, rundir, log="log.mps"):
-    """Runs the launcher; returns (returncode, wall seconds, log text)."""
-    cmd = mpirun_prefix(np) + [launcher(host), "-in", infile, "-log", log, "-echo", "none",
+def run_lammps(host, np, infile, variables, rundir, log="log.mps", plain=False):
+    """Runs the launcher (plain: the host's own executable); returns (returncode,
+    wall seconds, log text)."""
+    cmd = mpirun_prefix(np) + [launcher(host, plain), "-in", infile, "-log", log, "-echo", "none",
                                "-screen", "none"]
     # the examples include ${potentials}/..., by default relative to examples/<case>
     variables = dict(variables, potentials=os.path.join(ROOT, "potentials"))
