@@ -9,7 +9,10 @@ prints what each host gives:
   wall   a cylinder hits the floor at 0.5 m/s (no gravity): restitution and
          the largest overlap (the wall's stiffness)
   pair   two cylinders meet head on at 0.5 m/s (no gravity): restitution
-  gate   a cylinder hits the resting gate column at 0.5 m/s: restitution
+  gate   a cylinder hits the resting gate column at 0.5 m/s: restitution and
+         how far it presses into the column (its 1 mm spheres, centres 1 mm
+         apart: beyond 0.09 mm the neighbours of the sphere hit head on are
+         touched too)
   roll   a cylinder put on the floor sliding at 1 m/s without spin (gravity):
          vx and -omega r after 0.2 s; a disc (m r^2 / 2, the inputs' moment of
          inertia) ends rolling at 2/3 of the initial speed, a sphere
@@ -74,7 +77,8 @@ def scene_input(host, name):
     stack = HEAD + atoms + MASSES + motion
     run = ("fix 2d all enforce2d\n" +
            ("fix grav cyl gravity 9.81 vector 0.0 -1.0 0.0\n" if gravity else "") +
-           "compute ymin cyl reduce min y\nfix ymin all ave/time 1 1 1 c_ymin file ymin.dat\n"
+           "compute ext cyl reduce max x\ncompute ymin cyl reduce min y\n"
+           "fix ext all ave/time 1 1 1 c_ymin c_ext file extent.dat\n"
            f"variable nsteps equal round({t_run}/v_dt)\n"
            "dump pos cyl custom ${nsteps} probe.dump id type x y vx vy omegaz radius mass\n")
     for line, repl in (("include     in.cylinders_dry.stack", stack),
@@ -104,7 +108,9 @@ def run_scene(host, name, work, plain, extra=(), edit=None):
     if proc.returncode != 0:
         sys.exit(f"contacts.py: {host} {name} failed:\n{proc.stdout[-2000:]}")
     step, cols = R.read_last_dump(dump)
-    cols["ymin"] = min(r[1] for r in R.read_ave_time(os.path.join(work, "ymin.dat")))
+    rows = R.read_ave_time(os.path.join(work, "extent.dat"))
+    cols["ymin"] = min(r[1] for r in rows)
+    cols["xmax"] = max(r[2] for r in rows)
     return cols
 
 
@@ -117,6 +123,8 @@ def restitutions(host, work, plain, extra=()):
     out["e_pair"] = (c["vx"][1] - c["vx"][0]) / 0.5
     c = run_scene(host, "gate", work, plain, extra)
     out["e_gate"] = -c["vx"][0] / 0.5
+    # into the gate column: the cylinder's face beyond the spheres' faces (x = 0.06)
+    out["gate_overlap_max_mm"] = 1e3 * (c["xmax"] + c["radius"][0] - 0.06)
     return out
 
 
@@ -143,12 +151,23 @@ def main():
         naive = run_scene("lammps", "wall", work, False, edit=(
             "variable    E_wall   equal ${dem_E}/(1.0+${dem_nu})", "variable E_wall equal ${dem_E}"))
         naive_overlap = 1e3 * (naive["radius"][0] - naive["ymin"])
-    keys = ["e_wall", "wall_overlap_max_mm", "e_pair", "e_gate", "roll_vx", "roll_omega_r"]
+        # and with the run split in two (fix wall/gran converts its Tsuji
+        # restitution at every run's init)
+        split = run_scene("lammps", "wall", work, False, edit=(
+            "run         ${nsteps}", "run 1\nrun ${nsteps}"))
+        e_split = split["vy"][0] / 0.5
+        # and LAMMPS's nve/sphere without 'disc' (a sphere's moment of inertia)
+        sphere = run_scene("lammps", "roll", work, False, edit=(
+            "fix         integ cyl nve/sphere disc", "fix integ cyl nve/sphere"))
+    keys = ["e_wall", "wall_overlap_max_mm", "e_pair", "e_gate", "gate_overlap_max_mm", "roll_vx",
+            "roll_omega_r"]
     print("| quantity | LIGGGHTS | LAMMPS | LAMMPS, damping same_e |\n|---|---|---|---|")
     for k in keys:
         print(f"| {k} | {res['liggghts'][k]:.4f} | {res['lammps'][k]:.4f} | "
               + (f"{same_e[k]:.4f} |" if k in same_e else " |"))
     print(f"\nLAMMPS walls given E = dem_E unchanged: wall_overlap_max_mm {naive_overlap:.4f}")
+    print(f"LAMMPS, the drop run as 'run 1' then 'run N': e_wall {e_split:.4f}")
+    print(f"LAMMPS, nve/sphere without disc: roll_vx {sphere['vx'][0]:.4f}")
     if args.check:
         bad = [k for k in keys if abs(res["liggghts"][k] - res["lammps"][k]) > 0.01]
         bad += [f"{h} roll_vx" for h in res if abs(res[h]["roll_vx"] - 2.0 / 3.0) > 0.01]

@@ -16,11 +16,14 @@ the closed gate).  Metrics:
                            whose centre lies in the bin, 0 for an empty bin (m)
   n_in_tank_min            fewest cylinders inside the tank (0 <= x <= 0.26 m,
                            0 <= y <= 0.26 m) over all snapshots; n_snapshots
+  max_speed                largest cylinder speed, sampled every 10 steps (m/s)
 The quick variant stops at 0.1 s (front_cyl_01, profile_01 only).
 Acceptance: every snapshot has the 33 cylinders inside the tank, and the stack
 has collapsed (front_cyl_01 beyond the gate, x > 0.06 m).
 """
 import os
+
+import mpsdem_run as R
 
 N_CYL = 33
 TANK_W = 0.26          # in.cylinders_dry.stack
@@ -101,6 +104,9 @@ def metrics(rundir, variables_, log):
                      float(variables_["t_end"]))
     m["dt"] = dt
     m["profile_bin_m"] = BIN
+    speed = os.path.join(rundir, "speed.dat")
+    if os.path.exists(speed):
+        m["max_speed"] = max(r[1] for r in R.read_ave_time(speed))
     return m
 
 
