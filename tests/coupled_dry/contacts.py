@@ -149,7 +149,8 @@ def main():
         # what the LAMMPS walls would be given E itself (fix wall/gran's 29Sep2021
         # hertz/material prefactor E/(2(1-nu)) in place of E/(2(1-nu^2)))
         naive = run_scene("lammps", "wall", work, False, edit=(
-            "variable    E_wall   equal ${dem_E}/(1.0+${dem_nu})", "variable E_wall equal ${dem_E}"))
+            "include     ${potentials}/hertz_tsuji.lammps",
+            "include ${potentials}/hertz_tsuji.lammps\nvariable E_wall delete\nvariable E_wall equal ${dem_E}"))
         naive_overlap = 1e3 * (naive["radius"][0] - naive["ymin"])
         # and with the run split in two (fix wall/gran converts its Tsuji
         # restitution at every run's init)
