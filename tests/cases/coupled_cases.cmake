@@ -1,0 +1,24 @@
+# Quick variants of the coupled cases (fix mps/solid; tools/cases/*.py):
+# the cylinder dam break with Models 1 and 4 on both hosts, the heavy
+# sediment on both hosts, the 3D block dump on 2 ranks.
+set(MPSDEM_COUPLED_ENV "MPSDEM_BUILD=${CMAKE_BINARY_DIR}")
+set(MPSDEM_COUPLED_TESTS)
+foreach(host lammps liggghts)
+  foreach(model 1 4)
+    add_test(NAME regression_cylinders_dam_break_quick_model${model}_${host}
+             COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/validate cylinders_dam_break --quick
+                     --host ${host} --set model=${model} --tag ctest-${host}-m${model})
+    list(APPEND MPSDEM_COUPLED_TESTS regression_cylinders_dam_break_quick_model${model}_${host})
+  endforeach()
+endforeach()
+# heavy_sediment (Model 1 with one-atom grains) and block_dump_3d (Model 4, 3D, 2 ranks)
+foreach(host lammps liggghts)
+  add_test(NAME regression_heavy_sediment_quick_${host}
+           COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/validate heavy_sediment --quick --host ${host}
+                   --tag ctest-${host})
+  list(APPEND MPSDEM_COUPLED_TESTS regression_heavy_sediment_quick_${host})
+endforeach()
+add_test(NAME regression_block_dump_3d_quick_np2
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/validate block_dump_3d --quick --np 2 --tag ctest)
+list(APPEND MPSDEM_COUPLED_TESTS regression_block_dump_3d_quick_np2)
+set_tests_properties(${MPSDEM_COUPLED_TESTS} PROPERTIES ENVIRONMENT "${MPSDEM_COUPLED_ENV}" TIMEOUT 300)
