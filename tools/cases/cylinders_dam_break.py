@@ -3,7 +3,9 @@ experiment of Zhang et al. 2009; BENCHMARKS.md "cylinders_dam_break").
 
 Select the DEM-MPS model with --set model=1|4 (Models 2 and 3: part 2).
 
-Metrics (from bodies.dat, the cylinders' centres every 0.1 s):
+Times are counted from the gate's start, after t_settle (0.1 s) of settling
+behind the closed gate.  Metrics (from bodies.dat, the cylinders' centres
+every 0.1 s):
   front_cyl_01, front_cyl_03, front_cyl_05
                  rightmost cylinder centre x (m) at t = 0.1, 0.3, 0.5 s
   n_left_pile    cylinders left of the gate (x < 0.06 m) at 0.5 s
@@ -74,9 +76,11 @@ def groups(xs):
 
 def metrics(rundir, variables_, log):
     dt = float(variables_["dt"])
+    settle = float(variables_.get("t_settle", 0.1))
     snaps = snapshots(os.path.join(rundir, "bodies.dat"))
 
     def at(t):
+        t += settle
         step = min(snaps, key=lambda s: abs(s * dt - t)) if snaps else None
         if step is None or abs(step * dt - t) > 0.5 * 0.1:
             return None
@@ -94,7 +98,7 @@ def metrics(rundir, variables_, log):
     last = at(0.5)
     m["n_left_pile"] = sum(1 for r in last if r[0] < GATE_X) if last else None
     final = snaps[max(snaps)] if snaps else []
-    m["t_last_snapshot"] = max(snaps) * dt if snaps else None
+    m["t_last_snapshot"] = max(snaps) * dt - settle if snaps else None
     m["cylinders_inside"] = sum(1 for r in final if 0.0 < r[0] < TANK_W and r[1] > 0.0)
     forces = R.read_ave_time(os.path.join(rundir, "forces.dat"))
     m["drag_peak_y"] = max((abs(r[2]) for r in forces), default=None)
