@@ -6,7 +6,10 @@ water, part 1").
   check.py momentum HOST   the hydrodynamic forces summed over the body are the
                            force the host's rigid fix integrates, to round-off
   check.py neutral HOST    a body of the water's density stays put: drift below
-                           0.5 l0 over 1 s
+                           0.5 l0 over 1 s (MPS-HS-HL-ECS-GC-DS, Wendland kernel);
+                           check.py neutral HOST SCHEME KERNEL [blob] measures it
+                           for another fluid, and with 'blob' the same disc of
+                           water instead of a body (doc/coupling.md)
   check.py sinking HOST    a body of density ratio 2.65 sinks at a steady speed,
                            the same with 1 and with 10 DEM sub-steps per MPS step
   check.py parity HOST     1 and 2 ranks agree to the solver tolerance over 100 steps
@@ -45,7 +48,8 @@ def run(host, work, variables, infile="in.body", np=1, name="run"):
     """Runs the body input in its own folder; returns the folder."""
     folder = os.path.join(work, name)
     os.makedirs(folder, exist_ok=True)
-    for f in ("in.body", "in.body_restart", "body.fixes", "body.vars", "none.in", "rigid_print.in"):
+    for f in ("in.body", "in.body_restart", "body.fixes", "body_blob.fixes", "body.vars", "none.in",
+              "rigid_print.in"):
         shutil.copy(os.path.join(HERE, f), folder)
     with open(os.path.join(folder, "format.in"), "w") as f:
         fmt = '"%d %d %.16g %.16g %.16g %.16g"'
@@ -106,11 +110,14 @@ def momentum(host, work):
     return worst <= 1e-12 * scale
 
 
-def neutral(host, work):
-    rows = series(run(host, work, dict(QUIET, rho_s="1000", t_end="1.0")))
+def neutral(host, work, fluid=QUIET, blob=False):
+    what = "blob of water" if blob else "neutral body"
+    extra = {"water_types": "1 4", "fixes_file": "body_blob.fixes"} if blob else {}
+    rows = series(run(host, work, dict(fluid, rho_s="1000", t_end="1.0", **extra)))
     x0, y0 = rows[0][1], rows[0][2]
     drift = max(math.hypot(r[1] - x0, r[2] - y0) for r in rows)
-    print(f"neutral body: largest drift over 1 s {drift / L0:.3f} l0 (limit 0.5 l0)")
+    print(f"{what} ({fluid['scheme']} {fluid['extra'] or 'traditional kernel'}): largest drift over "
+          f"1 s {drift / L0:.3f} l0 (limit 0.5 l0)")
     return drift < 0.5 * L0
 
 
@@ -214,10 +221,16 @@ TESTS = {"momentum": momentum, "neutral": neutral, "sinking": sinking, "parity":
 
 
 def main():
-    if len(sys.argv) != 3 or sys.argv[1] not in TESTS or sys.argv[2] not in HOST_VARS:
+    args = sys.argv[1:]
+    if len(args) < 2 or args[0] not in TESTS or args[1] not in HOST_VARS:
         sys.exit(__doc__)
+    options = {}
+    if args[0] == "neutral" and len(args) > 2:   # neutral HOST SCHEME KERNEL [blob]
+        kernel = args[3] if len(args) > 3 else "traditional"
+        options = {"fluid": {"scheme": args[2], "extra": "" if kernel == "traditional" else
+                             f"kernel {kernel}"}, "blob": "blob" in args[4:]}
     with tempfile.TemporaryDirectory() as work:
-        ok = TESTS[sys.argv[1]](sys.argv[2], work)
+        ok = TESTS[args[0]](args[1], work, **options)
     print("PASS" if ok else "FAIL")
     return 0 if ok else 1
 
