@@ -89,7 +89,7 @@ foreach(f ${MPSDEM_CASE_TESTS})
 endforeach()
 
 # solids in the water (fix mps/solid, Models 1 and 4): one rigid body in a tank
-foreach(test momentum parity restart)
+foreach(test momentum parity restart dump)
   foreach(host lammps liggghts)
     add_test(NAME coupling_${test}_${host}
              COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/coupling/check.py ${test} ${host})

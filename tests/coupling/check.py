@@ -15,6 +15,9 @@ water, part 1").
   check.py parity HOST     1 and 2 ranks agree to the solver tolerance over 100 steps
   check.py restart HOST    a run resumed from a restart file continues exactly,
                            the body included
+  check.py dump HOST       dump mps/h5 carries each solid atom's hydrodynamic
+                           force (hydro_force); summed over the body it is the
+                           body's force of the per-body table, zero elsewhere
   check.py model4 HOST     the same body with a contact sphere (Model 4) and
                            the density-gradient PPE: it sinks like the Model 1 body
 """
@@ -49,7 +52,7 @@ def run(host, work, variables, infile="in.body", np=1, name="run"):
     folder = os.path.join(work, name)
     os.makedirs(folder, exist_ok=True)
     for f in ("in.body", "in.body_restart", "body.fixes", "body_blob.fixes", "body.vars", "none.in",
-              "rigid_print.in"):
+              "rigid_print.in", "dump_h5.in"):
         shutil.copy(os.path.join(HERE, f), folder)
     with open(os.path.join(folder, "format.in"), "w") as f:
         fmt = '"%d %d %.16g %.16g %.16g %.16g"'
@@ -216,8 +219,30 @@ def model4(host, work):
     return speeds[1] > 0.05 and gap < 0.05
 
 
+def dump(host, work):
+    import h5py   # Debian's python3-h5py, as tests/dump_h5_check.py
+    folder = run(host, work, dict(rho_s="2650", t_end="0.02", dt="5e-4", out_every="20",
+                                  dump_h5="dump_h5.in"))
+    body = {r[0]: r for r in series(folder)}
+    with h5py.File(os.path.join(folder, "snap.h5"), "r") as f:
+        g = f["step_40"]
+        force, kind = g["hydro_force"][:], g["type"][:]
+    solid = kind == 4
+    total = force[solid].sum(axis=0)
+    scale = abs(body[40][7])
+    elsewhere = abs(force[~solid]).max()
+    with open(os.path.join(folder, "snap.xdmf")) as f:
+        indexed = "hydro_force" in f.read()
+    print(f"hydro_force summed over the body at step 40: ({total[0]:.6g}, {total[1]:.6g}), the body's "
+          f"force ({body[40][6]:.6g}, {body[40][7]:.6g}); largest elsewhere {elsewhere:.3g}; "
+          f"in the XDMF index: {indexed}")
+    return (scale > 0 and abs(total[0] - body[40][6]) <= 1e-9 * scale and
+            abs(total[1] - body[40][7]) <= 1e-9 * scale and elsewhere == 0.0 and indexed)
+
+
 TESTS = {"momentum": momentum, "neutral": neutral, "sinking": sinking, "parity": parity,
-         "restart": restart, "model4": model4}
+         "restart": restart, "model4": model4,
+         "dump": dump}
 
 
 def main():
