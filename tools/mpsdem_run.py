@@ -102,23 +102,30 @@ def lattice_n0(text):
     return float(m.group(1)) if m else None
 
 
-def read_last_dump(path):
-    """Columns of the last snapshot of a 'dump custom' text file."""
+def read_dump_steps(path):
+    """Every snapshot of a 'dump custom' text file, in order: [(step, {column:
+    [values]})]; [] when the file does not exist."""
+    out = []
+    if not os.path.exists(path):
+        return out
     with open(path) as f:
         blocks = f.read().split("ITEM: TIMESTEP")[1:]
-    if not blocks:
-        return None, {}
-    lines = blocks[-1].strip().split("\n")
-    step = int(lines[0])
-    header = None
-    data = []
-    for i, line in enumerate(lines):
-        if line.startswith("ITEM: ATOMS"):
-            header = line.split()[2:]
-            data = [list(map(float, l.split())) for l in lines[i + 1:] if l.strip()]
-            break
-    cols = {h: [row[k] for row in data] for k, h in enumerate(header)}
-    return step, cols
+    for block in blocks:
+        lines = block.strip().split("\n")
+        step = int(lines[0])
+        for i, line in enumerate(lines):
+            if line.startswith("ITEM: ATOMS"):
+                header = line.split()[2:]
+                data = [list(map(float, l.split())) for l in lines[i + 1:] if l.strip()]
+                out.append((step, {h: [row[k] for row in data] for k, h in enumerate(header)}))
+                break
+    return out
+
+
+def read_last_dump(path):
+    """Columns of the last snapshot of a 'dump custom' text file."""
+    steps = read_dump_steps(path)
+    return steps[-1] if steps else (None, {})
 
 
 def interp(xs, ys, x):

@@ -36,6 +36,14 @@ int parse_int(LAMMPS_NS::Error *error, const char *keyword, const char *text)
   return static_cast<int>(v);
 }
 
+const double *restart_values(double **extra, int i, int nth, int &count)
+{
+  int m = 0;
+  for (int k = 0; k < nth; ++k) m += static_cast<int>(extra[i][m]);
+  count = static_cast<int>(extra[i][m]) - 1;
+  return &extra[i][m + 1];
+}
+
 int find_fix(LAMMPS_NS::Modify *modify, const char *id)
 {
   for (int i = 0; i < modify->nfix; ++i)

@@ -71,6 +71,11 @@ std::string format(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 double parse_double(LAMMPS_NS::Error *error, const char *keyword, const char *text);
 int parse_int(LAMMPS_NS::Error *error, const char *keyword, const char *text);
 
+// The per-atom values the nth fix with restart data stored for atom i
+// (atom->extra holds one block per fix, each led by its own length); count
+// gets the number of values after that length.
+const double *restart_values(double **extra, int i, int nth, int &count);
+
 // Index of a fix by ID, -1 if none (the lookup functions differ between hosts).
 int find_fix(LAMMPS_NS::Modify *modify, const char *id);
 

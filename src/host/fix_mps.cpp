@@ -732,13 +732,11 @@ int FixMPS::pack_restart(int i, double *buf)
 
 void FixMPS::unpack_restart(int nlocal, int nth)
 {
-  double **extra = atom->extra;
-  int m = 0;
-  for (int k = 0; k < nth; ++k) m += static_cast<int>(extra[nlocal][m]);
-  const int count = static_cast<int>(extra[nlocal][m]) - 1;
+  int count = 0;
+  const double *stored = mpsdem::restart_values(atom->extra, nlocal, nth, count);
   double state[STATE_VALUES] = {0.0, 0.0, 0.0, -1.0, 0.0};
   // restart files of earlier versions carry the first three values only
-  for (int k = 0; k < std::min(count, STATE_VALUES); ++k) state[k] = extra[nlocal][m + 1 + k];
+  for (int k = 0; k < std::min(count, STATE_VALUES); ++k) state[k] = stored[k];
   unpack_exchange(nlocal, state);
 }
 

@@ -555,10 +555,13 @@ int FixMPSSolid::pack_restart(int i, double *buf)
 
 void FixMPSSolid::unpack_restart(int nlocal, int nth)
 {
-  double **extra = atom->extra;
-  int m = 0;
-  for (int k = 0; k < nth; ++k) m += static_cast<int>(extra[nlocal][m]);
-  unpack_exchange(nlocal, &extra[nlocal][m + 1]);
+  int count = 0;
+  const double *stored = mpsdem::restart_values(atom->extra, nlocal, nth, count);
+  if (count != STATE_VALUES)
+    mpsdem::fail_one(error, FLERR, format("fix mps/solid: the restart file holds %d values per atom "
+                                          "for this fix, not %d; it was written by another version",
+                                          count, STATE_VALUES));
+  unpack_exchange(nlocal, const_cast<double *>(stored));
   have_start_ = true;   // the window of the MPS step in progress came back
 }
 

@@ -79,14 +79,11 @@ def series(folder):
 
 
 def dumps(path):
-    with open(path) as f:
-        blocks = f.read().split("ITEM: TIMESTEP")[1:]
+    """{step: {atom id: [the other columns]}} of a dump custom file."""
     out = {}
-    for b in blocks:
-        lines = b.strip().split("\n")
-        k = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
-        out[int(lines[0])] = {int(l.split()[0]): [float(v) for v in l.split()[1:]]
-                              for l in lines[k + 1:] if l.strip()}
+    for step, cols in R.read_dump_steps(path):
+        names = [n for n in cols if n != "id"]
+        out[step] = {int(a): [cols[n][k] for n in names] for k, a in enumerate(cols["id"])}
     return out
 
 

@@ -19,17 +19,9 @@ import mpsdem_run as R  # noqa: E402
 
 
 def dumps(path):
-    with open(path) as f:
-        blocks = f.read().split("ITEM: TIMESTEP")[1:]
-    out = {}
-    for b in blocks:
-        lines = b.strip().split("\n")
-        step = int(lines[0])
-        k = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
-        head = lines[k].split()[2:]
-        out[step] = {int(float(l.split()[0])): dict(zip(head, map(float, l.split())))
-                     for l in lines[k + 1:] if l.strip()}
-    return out
+    """{step: {atom id: {column: value}}} of a dump custom file."""
+    return {step: {int(a): {n: cols[n][k] for n in cols} for k, a in enumerate(cols["id"])}
+            for step, cols in R.read_dump_steps(path)}
 
 
 def launch(host, np, infile, work, nvalues, variables=()):

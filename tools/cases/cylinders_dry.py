@@ -40,19 +40,7 @@ def variables(quick):
 
 def read_snapshots(path):
     """All snapshots of a dump custom file: {step: {column: [values]}}."""
-    snaps = {}
-    with open(path) as f:
-        blocks = f.read().split("ITEM: TIMESTEP")[1:]
-    for block in blocks:
-        lines = block.strip().split("\n")
-        step = int(lines[0])
-        for i, line in enumerate(lines):
-            if line.startswith("ITEM: ATOMS"):
-                header = line.split()[2:]
-                rows = [list(map(float, l.split())) for l in lines[i + 1:] if l.strip()]
-                snaps[step] = {h: [r[k] for r in rows] for k, h in enumerate(header)}
-                break
-    return snaps
+    return dict(R.read_dump_steps(path))
 
 
 def at_time(snaps, t, dt, t_settle):

@@ -37,21 +37,7 @@ def p0_coefficient(terms=4001):
 
 def read_dumps(path):
     """All snapshots of a 'dump custom' text file: list of (step, columns)."""
-    out = []
-    if not os.path.exists(path):
-        return out
-    with open(path) as f:
-        blocks = f.read().split("ITEM: TIMESTEP")[1:]
-    for block in blocks:
-        lines = block.strip().split("\n")
-        step = int(lines[0])
-        for i, line in enumerate(lines):
-            if line.startswith("ITEM: ATOMS"):
-                header = line.split()[2:]
-                data = [list(map(float, l.split())) for l in lines[i + 1:] if l.strip()]
-                out.append((step, {h: [row[k] for row in data] for k, h in enumerate(header)}))
-                break
-    return out
+    return R.read_dump_steps(path)
 
 
 def log_dt(log, variables):
