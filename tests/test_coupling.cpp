@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "mps/bodies.h"
 #include "mps/projection.h"
 #include "fields.h"
 #include "particle_set.h"
@@ -255,4 +256,120 @@ TEST(SolidInPPE, StabilisersConserveMomentumWithSolids)
     EXPECT_NEAR(fluid_impulse + solid_impulse, 0.0, 1e-12 * fluid_impulse) << what;
     EXPECT_EQ(s.storage[1], 0.1) << what << ": the solid must not move";
   }
+}
+
+// ---------------------------------------------------------------------------
+// The per-body table (src/mps/bodies.h): what a rigid motion gives back.
+
+namespace {
+// a lattice cluster moving rigidly: v = V + w x (x - xc); each atom gets a force
+struct Cluster {
+  std::vector<double> x, v, w, f, ft, mass;
+  std::vector<int> row, mps;
+  int n = 0;
+};
+Cluster rigid_cluster(int dim, const double V[3], const double W[3], const double xc[3])
+{
+  Cluster c;
+  ParticleSet s = ParticleSet::block(dim, 5, 4, dim == 3 ? 3 : 1, l0);
+  double **p = s.x();
+  for (int i = 0; i < s.n; ++i) {
+    double r[3], wr[3];
+    for (int d = 0; d < 3; ++d) r[d] = p[i][d] + xc[d] - 2.0 * l0;   // centred near xc
+    const double q[3] = {r[0] - xc[0], r[1] - xc[1], r[2] - xc[2]};
+    wr[0] = W[1] * q[2] - W[2] * q[1];
+    wr[1] = W[2] * q[0] - W[0] * q[2];
+    wr[2] = W[0] * q[1] - W[1] * q[0];
+    for (int d = 0; d < 3; ++d) {
+      c.x.push_back(r[d]);
+      c.v.push_back(V[d] + wr[d]);
+      c.w.push_back(W[d]);
+      c.f.push_back(0.001 * (i + 1) * (d + 1));   // some hydrodynamic force
+      c.ft.push_back(0.0);
+    }
+    c.mass.push_back(1.0 + 0.1 * (i % 3));   // unequal masses
+    c.row.push_back(0);
+    c.mps.push_back(1);
+  }
+  c.n = s.n;
+  return c;
+}
+}  // namespace
+
+TEST(BodyTable, RigidMotionComesBack)
+{
+  for (int dim : {2, 3}) {
+    const double V[3] = {0.3, -0.2, dim == 3 ? 0.1 : 0.0};
+    const double W[3] = {dim == 3 ? 1.5 : 0.0, dim == 3 ? -0.7 : 0.0, 2.0};
+    const double xc0[3] = {0.7, 0.4, dim == 3 ? 0.2 : 0.0};
+    Cluster c = rigid_cluster(dim, V, W, xc0);
+    // the total force the host integrates: hydrodynamic + weight + a contact
+    const double g[3] = {0.0, -9.81, 0.0}, contact[3] = {0.02, 0.05, -0.01};
+    double M = 0.0, xc[3] = {0, 0, 0}, F[3] = {0, 0, 0}, T[3] = {0, 0, 0};
+    for (int i = 0; i < c.n; ++i) M += c.mass[i];
+    for (int i = 0; i < c.n; ++i)
+      for (int d = 0; d < 3; ++d) xc[d] += c.mass[i] * c.x[3 * i + d] / M;
+    for (int i = 0; i < c.n; ++i) {
+      const double *f = &c.f[3 * i];
+      const double q[3] = {c.x[3 * i] - xc[0], c.x[3 * i + 1] - xc[1], c.x[3 * i + 2] - xc[2]};
+      T[0] += q[1] * f[2] - q[2] * f[1];
+      T[1] += q[2] * f[0] - q[0] * f[2];
+      T[2] += q[0] * f[1] - q[1] * f[0];
+      for (int d = 0; d < 3; ++d) {
+        F[d] += f[d];
+        c.ft[3 * i + d] = f[d] + c.mass[i] * g[d] + (i == 0 ? contact[d] : 0.0);
+      }
+    }
+    BodyAtoms atoms;
+    atoms.n = c.n;
+    atoms.row = c.row.data();
+    atoms.mass = c.mass.data();
+    atoms.x = c.x.data();
+    atoms.v = c.v.data();
+    atoms.omega = c.w.data();
+    atoms.f_hydro = c.f.data();
+    atoms.f_total = c.ft.data();
+    atoms.mps = c.mps.data();
+    std::vector<double> table;
+    body_table(atoms, 1, g, dim, MPI_COMM_WORLD, table);
+    const std::string what = std::to_string(dim) + "D";
+    // the centre's velocity is V plus w x (xc - xc0)
+    const double q[3] = {xc[0] - xc0[0], xc[1] - xc0[1], xc[2] - xc0[2]};
+    const double vc[3] = {V[0] + W[1] * q[2] - W[2] * q[1], V[1] + W[2] * q[0] - W[0] * q[2],
+                          V[2] + W[0] * q[1] - W[1] * q[0]};
+    for (int d = 0; d < dim; ++d) {
+      EXPECT_NEAR(table[BODY_XCM + d], xc[d], 1e-12) << what;
+      EXPECT_NEAR(table[BODY_VCM + d], vc[d], 1e-12) << what;
+      EXPECT_NEAR(table[BODY_FHYDRO + d], F[d], 1e-12) << what;
+      EXPECT_NEAR(table[BODY_FCONTACT + d], contact[d], 1e-12) << what;
+    }
+    const int first = dim == 3 ? 0 : 2;
+    for (int d = first; d < 3; ++d) {
+      EXPECT_NEAR(table[BODY_OMEGA + d], W[d], 1e-9) << what << " omega " << d;
+      EXPECT_NEAR(table[BODY_THYDRO + d], T[d], 1e-12) << what << " torque " << d;
+    }
+    EXPECT_DOUBLE_EQ(table[BODY_MASS], M);
+    EXPECT_EQ(table[BODY_ATOMS], c.n);
+  }
+}
+
+// Johnson's collision time t = 2.94 alpha / v, alpha = (15 m v^2 / (16 R^0.5 E))^(2/5)
+TEST(BodyTable, HertzContactTimeIsJohnsons)
+{
+  const double m = 7.0e-4, R = 2.5e-3, E = hertz_modulus(7.5e5, 0.25), v = 0.7;
+  const double alpha = std::pow(15.0 * m * v * v / (16.0 * std::sqrt(R) * E), 0.4);
+  EXPECT_NEAR(hertz_contact_time(m, R, E, v), 2.94 * alpha / v, 0.002 * 2.94 * alpha / v);
+  EXPECT_DOUBLE_EQ(hertz_modulus(2.0, 0.0), 1.0);
+}
+
+TEST(BodyTable, IndexSortsAndFindsKeys)
+{
+  BodyIndex index;
+  index.build({7, 3, 3, 12, 7}, MPI_COMM_WORLD);
+  EXPECT_EQ(index.count(), 3);
+  EXPECT_EQ(index.row(3), 0);
+  EXPECT_EQ(index.row(7), 1);
+  EXPECT_EQ(index.row(12), 2);
+  EXPECT_EQ(index.row(5), -1);
+  EXPECT_EQ(index.key(2), 12);
 }

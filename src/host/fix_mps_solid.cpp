@@ -85,8 +85,8 @@ FixMPSSolid::FixMPSSolid(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg
   if (comm->me == 0) {
     const std::string msg = format(
         "fix mps/solid: model %d (%s), %d bodies by %s, solid density %g, coupled to fix %s\n",
-        model_, model_ == 1 ? "two-fluid, contacts between cluster atoms" : "improved two-fluid, "
-        "contacts on one sphere per body", bodies_.count(), body_by_atom_ ? "atom" : "molecule ID",
+        model_, model_ == 4 ? "improved two-fluid, contacts on one sphere per body"
+                : body_by_atom_ ? "two-fluid, one-atom grains" : "two-fluid, contacts between cluster atoms", bodies_.count(), body_by_atom_ ? "atom" : "molecule ID",
         rho_, fluid_id_.c_str());
     if (screen) fputs(msg.c_str(), screen);
     if (logfile) fputs(msg.c_str(), logfile);
