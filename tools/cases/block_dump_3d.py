@@ -37,8 +37,10 @@ def variables(quick):
     # full one at l0 = d/3, which runs in about half an hour on 2 ranks
     l0 = 0.005 if quick else 0.01 / 3.0
     dt_mps = 0.2 * l0 / math.sqrt(2.0 * 9.81 * 0.07)
-    return {"l0": l0, "t_end": 0.25 if quick else 1.5, "layers": 1 if quick else 6, "every": 1,
-            "dt_mps": dt_mps, "dt": dt_mps, "default_scheme": "MPS-HS-HL-ECS-GC-DS"}
+    # DEM steps below t_c / 20 = 1.3e-4 s of the blocks' contacts
+    every = 7 if quick else 5
+    return {"l0": l0, "t_end": 0.25 if quick else 1.5, "layers": 1 if quick else 6, "every": every,
+            "dt_mps": dt_mps, "dt": dt_mps / every, "default_scheme": "MPS-HS-HL-ECS-GC-DS"}
 
 
 def metrics(rundir, variables_, log):
