@@ -19,6 +19,7 @@ Metrics (from bodies.dat, every block every out_dt):
                       and the whole run, [horizontal (x), vertical (z)], in
                       units of a block's weight in air M g
   n_blocks            blocks in the run
+  front_z             the lowest block centre at t_end (m)
 """
 import math
 import os
@@ -54,6 +55,7 @@ def metrics(rundir, variables_, log):
     m["n_blocks"] = len(snaps[steps[0]])
     final = snaps[steps[-1]]
     m["t_last_snapshot"] = steps[-1] * dt
+    m["front_z"] = min(r[2] for r in final)
     m["deposited_fraction"] = sum(1 for r in final if r[2] < 3 * D and
                                   math.sqrt(r[3] ** 2 + r[4] ** 2 + r[5] ** 2) < 0.05) / len(final)
     empty = next((s for s in steps if all(r[2] < HOP_Z0 for r in snaps[s])), None)
@@ -81,8 +83,8 @@ def metrics(rundir, variables_, log):
 
 
 def accept(m, quick):
-    if quick:   # the gate opened and blocks reached the water
-        return m.get("t_last_snapshot") is not None and m.get("front_spread", [None])[0] is not None
+    if quick:   # the hopper emptied and the blocks went into the water (a diameter deep)
+        return m.get("t_hopper_empty") is not None and (m.get("front_z") or 1.0) < 0.18 - D
     return (m.get("deposited_fraction") or 0.0) >= 0.9
 
 
