@@ -22,3 +22,5 @@ add_test(NAME regression_block_dump_3d_quick_np2
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/validate block_dump_3d --quick --np 2 --tag ctest)
 list(APPEND MPSDEM_COUPLED_TESTS regression_block_dump_3d_quick_np2)
 set_tests_properties(${MPSDEM_COUPLED_TESTS} PROPERTIES ENVIRONMENT "${MPSDEM_COUPLED_ENV}" TIMEOUT 300)
+# two ranks of a 3D run: CTest runs nothing beside it
+set_tests_properties(regression_block_dump_3d_quick_np2 PROPERTIES PROCESSORS 2 TIMEOUT 600)
