@@ -36,6 +36,8 @@ add_library(mpsdem_numerics STATIC
   src/mps/schemes.cpp
   src/mps/variable_density.cpp
   src/mps/bodies.cpp
+  src/mps/occupation.cpp
+  src/mps/sphere_exchange.cpp
   src/mps/petsc_runtime.cpp
   src/mps/h5_writer.cpp)
 target_include_directories(mpsdem_numerics PUBLIC src ${HDF5_C_INCLUDE_DIRS})
