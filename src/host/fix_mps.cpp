@@ -427,7 +427,14 @@ void FixMPS::post_run()
 double FixMPS::density_of(int i) const
 {
   for (const FixMPSSolid *s : solids_)
-    if (atom->mask[i] & s->groupbit) return s->density();
+    if (s->in_ppe() && (atom->mask[i] & s->groupbit)) return s->density();
+  // Model 3's mixture particles (eq. 3.2.37) while the PPE runs
+  if (atom->mask[i] & groupbit)
+    for (const FixMPSSolid *s : solids_)
+      if (s->model() == 3) {
+        const double mixed = s->mixture_density(i, -1.0);
+        if (mixed > 0.0) return mixed;
+      }
   if (!rho_of_type_.empty()) return rho_of_type_[atom->type[i]];
   if (rho_per_atom_) {
     const double r = atom->radius[i];
@@ -466,7 +473,7 @@ int FixMPS::kind_of_fluid_groups(int i) const
 int FixMPS::kind_of(int i) const
 {
   for (const FixMPSSolid *s : solids_)
-    if (atom->mask[i] & s->groupbit) return mps::KIND_SOLID;
+    if (s->in_ppe() && (atom->mask[i] & s->groupbit)) return mps::KIND_SOLID;
   return kind_of_fluid_groups(i);
 }
 
@@ -528,7 +535,12 @@ void FixMPS::run_numerics(void (FixMPS::*stage)())
 
 void FixMPS::stage_explicit()
 {
+  // Models 2 and 3: the spheres' momentum exchange with the water they overlap
+  viscosity_.clear();
+  for (FixMPSSolid *s : solids_)
+    if (!s->in_ppe()) s->exchange_momentum(dt_mps_, viscosity_);
   refresh_view();
+  if (!viscosity_.empty()) view_.viscosity = viscosity_.data();
   update_gravity();
   // atoms keep their indices until the host rebuilds its lists (migration and
   // sorting happen only then); with every > 1, walls may have moved far
@@ -539,17 +551,26 @@ void FixMPS::stage_explicit()
 
 void FixMPS::stage_projection()
 {
+  bool rows = false;
+  for (FixMPSSolid *s : solids_) {
+    if (s->in_ppe()) rows = true;
+    else s->before_projection();   // Models 2 and 3: overlaps, Model 3's mixture
+  }
   refresh_view();
-  if (!solids_.empty()) {
+  if (rows) {
     // where the two-fluid step predicts the solids (doc/coupling.md)
     solid_shift_.assign(3 * atom->nlocal, 0.0);
     solid_velocity_.assign(3 * atom->nlocal, 0.0);
-    for (FixMPSSolid *s : solids_) s->predict(gravity(), dt_mps_, solid_shift_, solid_velocity_);
+    for (FixMPSSolid *s : solids_)
+      if (s->in_ppe()) s->predict(gravity(), dt_mps_, solid_shift_, solid_velocity_);
     view_.solid_shift = solid_shift_.data();
     view_.solid_velocity = solid_velocity_.data();
   }
   last_ = projection_->projection_stage(view_, *this, dt_mps_);
-  for (FixMPSSolid *s : solids_) s->take(projection_->solid_accelerations());
+  for (FixMPSSolid *s : solids_) {
+    if (s->in_ppe()) s->take(projection_->solid_accelerations());
+    else s->after_projection(dt_mps_);
+  }
   neighbour_build_seen_ = (long) neighbor->lastcall;
   nall_seen_ = atom->nlocal + atom->nghost;
 }

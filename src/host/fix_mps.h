@@ -54,6 +54,9 @@ class FixMPS : public Fix, public mps::Exchange {
   // the kind from the fluid, wall and dummy groups alone (no solids)
   int kind_of_fluid_groups(int i) const;
   double l0() const { return cfg_.l0; }
+  double fluid_density() const { return cfg_.rho; }
+  double viscosity() const { return cfg_.nu; }
+  int dimension() const { return cfg_.dimension; }
   int every() const { return every_; }
   const double *gravity() const { return projection_->config().gravity; }
 
@@ -86,6 +89,7 @@ class FixMPS : public Fix, public mps::Exchange {
   bool density_form_given_ = false;
   std::vector<class FixMPSSolid *> solids_;
   std::vector<double> solid_shift_, solid_velocity_;   // the solids' predictor, 3 per local atom
+  std::vector<double> viscosity_;    // Model 3's mixture viscosity per local atom, or empty
   double courant_limit_ = 0.5;
   int wall_bit_ = 0, dummy_bit_ = 0;
   std::string gravity_var_[3];     // equal-style variable names, "" = constant

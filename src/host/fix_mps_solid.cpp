@@ -1,4 +1,5 @@
-// fix mps/solid: host glue of the DEM-MPS coupling, Models 1 and 4.  The
+// fix mps/solid: host glue of the DEM-MPS coupling, Models 1 and 4 (Models
+// 2 and 3 are in fix_mps_solid_spheres.cpp).  The
 // numerics (solid rows of the PPE, rigid-body sums, contact time) live in
 // src/mps; this file maps atoms to bodies, holds each atom's hydrodynamic
 // force over the DEM sub-steps, keeps the per-atom state with its atoms and
@@ -19,10 +20,15 @@ using mpsdem::format;
 
 namespace {
 // per-atom columns: held force, its pressure part, its stabilising part
-enum { F_TOTAL = 0, F_PRESSURE = 3, F_STABILISER = 6, FORCE_COLUMNS = 9 };
+// (Models 2 and 3: its exchange part), held torque (Models 2 and 3)
+enum { F_TOTAL = 0, F_PRESSURE = 3, F_STABILISER = 6, T_TOTAL = 9, FORCE_COLUMNS = 12 };
 constexpr int START_COLUMNS = 6;   // x, v at the start of the window
 constexpr int STATE_VALUES = FORCE_COLUMNS + START_COLUMNS;
-enum { VEC_FHYDRO = 0, VEC_FCONTACT = 3, VEC_SIZE = 6 };
+// global vector: mean hydrodynamic and contact force per body, then (Models
+// 2 and 3) the exchange impulse of the last MPS step given to the water and
+// to the spheres, and the occupation-weighted sums of |pressure| and
+// |stabilising| accelerations over the displaced water
+enum { VEC_FHYDRO = 0, VEC_FCONTACT = 3, VEC_DIAGNOSTICS = 6, VEC_SIZE = 14 };
 }  // namespace
 
 FixMPSSolid::FixMPSSolid(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
@@ -41,6 +47,25 @@ FixMPSSolid::FixMPSSolid(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg
   if (!atom->rmass_flag)
     error->all(FLERR, "fix mps/solid needs per-atom masses (atom_style sphere, granular or a "
                       "hybrid with them)");
+  const bool spheres = model_ == 2 || model_ == 3;
+  if (spheres) {
+    if (!atom->radius_flag || !atom->omega_flag || !atom->torque_flag)
+      error->all(FLERR, "fix mps/solid: models 2 and 3 couple host granular spheres: use "
+                        "atom_style sphere (LAMMPS) or granular (LIGGGHTS), or a hybrid with it");
+    if (body_given_ && !body_by_atom_)
+      error->all(FLERR, "fix mps/solid: models 2 and 3 take each sphere as its own body; drop "
+                        "'body molecule'");
+    if (!contact_group_.empty())
+      error->all(FLERR, "fix mps/solid: 'contact' names the contact spheres of model 4; the "
+                        "spheres of models 2 and 3 are the contact spheres themselves");
+    body_by_atom_ = true;
+  } else if (mu_solid_ >= 0.0) {
+    error->all(FLERR, "fix mps/solid: 'viscosity' is the solid viscosity of model 3's mixture "
+                      "particles; models 1 and 4 solve the solids as rows of the PPE");
+  }
+  if (model_ == 2 && mu_solid_ >= 0.0)
+    error->all(FLERR, "fix mps/solid: 'viscosity' is the solid viscosity of model 3's mixture "
+                      "particles; model 2 keeps the water single-phase");
   if (!body_by_atom_ && !atom->molecule_flag)
     error->all(FLERR, "fix mps/solid: 'body molecule' (the default) needs molecule IDs: use "
                       "atom_style hybrid sphere bond (LAMMPS) or hybrid granular molecular "
@@ -83,11 +108,16 @@ FixMPSSolid::FixMPSSolid(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg
                                           "solid atoms before the fix", group->names[igroup]));
   fluid_->attach(this);
   if (comm->me == 0) {
+    const char *what = model_ == 4   ? "improved two-fluid, contacts on one sphere per body"
+                       : model_ == 3 ? "multi-phase-flow, spheres overlapping mixture particles"
+                       : model_ == 2 ? "single-phase-flow, spheres overlapping the water"
+                       : body_by_atom_ ? "two-fluid, one-atom grains"
+                                       : "two-fluid, contacts between cluster atoms";
+    const std::string density = rho_ > 0.0 ? format("%g", rho_) : std::string("from each mass");
     const std::string msg = format(
-        "fix mps/solid: model %d (%s), %d bodies by %s, solid density %g, coupled to fix %s\n",
-        model_, model_ == 4 ? "improved two-fluid, contacts on one sphere per body"
-                : body_by_atom_ ? "two-fluid, one-atom grains" : "two-fluid, contacts between cluster atoms", bodies_.count(), body_by_atom_ ? "atom" : "molecule ID",
-        rho_, fluid_id_.c_str());
+        "fix mps/solid: model %d (%s), %d bodies by %s, solid density %s, coupled to fix %s\n",
+        model_, what, bodies_.count(), body_by_atom_ ? "atom" : "molecule ID", density.c_str(),
+        fluid_id_.c_str());
     if (screen) fputs(msg.c_str(), screen);
     if (logfile) fputs(msg.c_str(), logfile);
   }
@@ -109,9 +139,9 @@ void FixMPSSolid::parse_arguments(int narg, char **arg)
   mpsdem::Keywords kw(error, "fix mps/solid");
   kw.add("model", 1, [&](char **v) {
     model_ = kw.integer("model", v[0]);
-    if (model_ != 1 && model_ != 4)
-      kw.fail(format("model %d: this style makes Models 1 (two-fluid) and 4 (improved "
-                     "two-fluid); use model 1 or model 4", model_));
+    if (model_ < 1 || model_ > 4)
+      kw.fail(format("model %d: the DEM-MPS models are 1 (two-fluid), 2 (single-phase-flow), "
+                     "3 (multi-phase-flow) and 4 (improved two-fluid)", model_));
   });
   kw.add("rho", 1, [&](char **v) {
     rho_ = kw.number("rho", v[0]);
@@ -119,17 +149,22 @@ void FixMPSSolid::parse_arguments(int narg, char **arg)
       kw.fail(format("solid density rho %g must be positive, e.g. rho 2650", rho_));
   });
   kw.add("body", 1, [&](char **v) {
+    body_given_ = true;
     body_by_atom_ = kw.choice("body", v[0], {"molecule", "atom"},
                               "molecule: atoms of one molecule ID are one body; atom: every "
                               "atom its own body") == 1;
   });
   kw.add("contact", 1, [&](char **v) { contact_group_ = v[0]; });
+  kw.add("viscosity", 1, [&](char **v) {
+    mu_solid_ = kw.in_range("viscosity", v[0], 0.0, INFINITY, true, false, "");
+  });
   kw.add("hertz", 2, [&](char **v) {
     youngs_ = kw.in_range("hertz E", v[0], 0.0, INFINITY, true, false, "");
     poisson_ = kw.in_range("hertz nu", v[1], -1.0, 0.5, true, false, "");
   });
   kw.parse(4, narg, arg);
-  if (rho_ < 0.0)
+  // Models 2 and 3 may take each sphere's density from its mass
+  if (rho_ < 0.0 && model_ != 2 && model_ != 3)
     error->all(FLERR, "fix mps/solid: keyword 'rho' (the solid density) is required, e.g. rho 2700");
 }
 
@@ -214,12 +249,17 @@ void FixMPSSolid::setup(int vflag)
     mpsdem::fail_all(error, FLERR, format("fix mps/solid: the solid group now holds %d bodies, not the "
                                           "%d the fix was defined with; define the fix again",
                                           bodies_.count(), nbody));
-  check_bodies();
-  if (!overlap_checked_) check_overlap();
+  if (in_ppe()) {
+    check_bodies();
+    if (!overlap_checked_) check_overlap();
+  } else if (!overlap_checked_) {
+    check_spheres();
+  }
   overlap_checked_ = true;
   check_dem_step();
   // the window of the next MPS step starts now, unless a run ended inside one
-  if (!have_start_ || update->ntimestep % fluid_->every() == 0) record_window_start();
+  if (in_ppe() && (!have_start_ || update->ntimestep % fluid_->every() == 0))
+    record_window_start();
   post_force(vflag);
   update_bodies();
 }
@@ -450,12 +490,18 @@ void FixMPSSolid::post_force(int)
   for (int i = 0; i < atom->nlocal; ++i)
     if (atom->mask[i] & groupbit)
       for (int c = 0; c < 3; ++c) f[i][c] += force_[i][F_TOTAL + c];
+  if (!in_ppe()) {   // the spheres' torque
+    double **torque = atom->torque;
+    for (int i = 0; i < atom->nlocal; ++i)
+      if (atom->mask[i] & groupbit)
+        for (int c = 0; c < 3; ++c) torque[i][c] += force_[i][T_TOTAL + c];
+  }
   fluid_->add_coupling_time(MPI_Wtime() - t0);
 }
 
 void FixMPSSolid::end_of_step()
 {
-  if (update->ntimestep % fluid_->every() == 0) record_window_start();
+  if (in_ppe() && update->ntimestep % fluid_->every() == 0) record_window_start();
   update_bodies();
 }
 
@@ -466,7 +512,7 @@ void FixMPSSolid::update_bodies()
   const int nlocal = atom->nlocal;
   std::vector<int> row(nlocal, -1), mps_atom(nlocal, 0);
   std::vector<double> x(3 * nlocal), v(3 * nlocal), w(3 * nlocal, 0.0), fh(3 * nlocal, 0.0),
-      ft(3 * nlocal);
+      th(3 * nlocal, 0.0), ft(3 * nlocal);
   for (int i = 0; i < nlocal; ++i) {
     const bool solid = atom->mask[i] & groupbit;
     const bool contact = contact_bit_ && (atom->mask[i] & contact_bit_);
@@ -480,6 +526,7 @@ void FixMPSSolid::update_bodies()
       v[3 * i + c] = atom->v[i][c];
       if (atom->omega) w[3 * i + c] = atom->omega[i][c];
       if (solid) fh[3 * i + c] = force_[i][F_TOTAL + c];
+      if (solid) th[3 * i + c] = force_[i][T_TOTAL + c];
       ft[3 * i + c] = atom->f[i][c];
     }
   }
@@ -491,6 +538,7 @@ void FixMPSSolid::update_bodies()
   atoms.v = v.data();
   atoms.omega = w.data();
   atoms.f_hydro = fh.data();
+  atoms.t_hydro = th.data();
   atoms.f_total = ft.data();
   atoms.mps = mps_atom.data();
   mps::body_table(atoms, bodies_.count(), fluid_->gravity(), domain->dimension, world, table_);
@@ -506,7 +554,8 @@ void FixMPSSolid::update_bodies()
 
 double FixMPSSolid::compute_vector(int n)
 {
-  return n >= 0 && n < VEC_SIZE ? totals_[n] : 0.0;
+  if (n >= 0 && n < VEC_DIAGNOSTICS) return totals_[n];
+  return n >= VEC_DIAGNOSTICS && n < VEC_SIZE ? diagnostics_[n - VEC_DIAGNOSTICS] : 0.0;
 }
 
 double FixMPSSolid::compute_array(int i, int j)

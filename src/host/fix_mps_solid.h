@@ -1,5 +1,7 @@
-// fix mps/solid: solid bodies in the MPS fluid, DEM-MPS Models 1 and 4
-// (doc/fix_mps_solid.rst, doc/coupling.md).
+// fix mps/solid: solid bodies in the MPS fluid, DEM-MPS Models 1-4
+// (doc/fix_mps_solid.rst, doc/coupling.md).  Models 1 and 4 (clusters of
+// MPS atoms) are in fix_mps_solid.cpp, Models 2 and 3 (large host spheres
+// overlapping the water) in fix_mps_solid_spheres.cpp.
 #pragma once
 
 #include "host/compat.h"
@@ -39,6 +41,8 @@ class FixMPSSolid : public Fix {
 
   // for fix mps
   int model() const { return model_; }
+  // Models 1 and 4: the solid atoms are rows of the PPE
+  bool in_ppe() const { return model_ == 1 || model_ == 4; }
   double density() const { return rho_; }
   // the two-fluid predictor of the MPS step that ends now (doc/coupling.md):
   // each local solid atom's shift from its host position and its velocity
@@ -49,6 +53,19 @@ class FixMPSSolid : public Fix {
   int contact_bit() const { return contact_bit_; }
   // the held hydrodynamic force of local atom i (3 values)
   const double *hydro_force(int i) const { return force_[i]; }
+
+  // Models 2 and 3, called by fix mps (doc/coupling.md, doc/theory.md):
+  // before the explicit stage, the water the spheres overlap relaxes to
+  // their rigid velocity (eq. 3.2.38) and the spheres take the opposite
+  // impulse; viscosity gets Model 3's mixture viscosity of each local atom
+  // (or is left empty)
+  void exchange_momentum(double dt_mps, std::vector<double> &viscosity);
+  // before the PPE: the overlap at x*, Model 3's mixture densities, u*
+  void before_projection();
+  // after it: the pressure force on the displaced volume
+  void after_projection(double dt_mps);
+  // Model 3's mixture density of local or ghost atom i during the projection
+  double mixture_density(int i, double base) const;
 
  private:
   void parse_arguments(int narg, char **arg);
@@ -61,12 +78,26 @@ class FixMPSSolid : public Fix {
   void record_window_start();
   void apply_forces();
   void update_bodies();
+  // Models 2 and 3
+  struct Sphere {
+    double x[3], v[3], omega[3];
+    double radius, mass, rho;
+  };
+  struct Overlap {
+    int atom, sphere;
+    double eps;
+    double q[3];   // cell centre relative to the sphere's, minimum image
+  };
+  void check_spheres();
+  void gather_spheres();
+  void find_overlaps(bool with_ghosts);
 
   FixMPS *fluid_ = nullptr;
   std::string fluid_id_;
   int model_ = 1;
   double rho_ = -1.0;
   bool body_by_atom_ = false;        // body atom: every atom its own body (grains)
+  bool body_given_ = false;
   std::string contact_group_;
   int contact_bit_ = 0;
   double youngs_ = -1.0, poisson_ = 0.25;   // hertz E nu: for the DEM-step check only
@@ -80,6 +111,16 @@ class FixMPSSolid : public Fix {
   double **force_ = nullptr;         // held hydrodynamic force, then its pressure and stabilising parts
   double **start_ = nullptr;         // x and v at the start of the MPS step's window
   bool have_start_ = false;
+
+  // Models 2 and 3: every sphere on every rank (by body row), the overlaps of
+  // the last search, and the mixture of Model 3 while the PPE runs
+  std::vector<Sphere> spheres_;
+  std::vector<Overlap> overlaps_;
+  std::vector<double> rho_mix_;     // per local+ghost atom, valid in the projection
+  bool mixture_valid_ = false;
+  std::vector<double> ustar_;       // u* of each local overlap's atom, 3 per overlap
+  double mu_solid_ = -1.0;          // Model 3's solid viscosity, < 0: the water's
+  double diagnostics_[8] = {0, 0, 0, 0, 0, 0, 0, 0};   // exchange impulses, stab sums
 };
 
 }  // namespace LAMMPS_NS

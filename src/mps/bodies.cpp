@@ -83,7 +83,7 @@ void body_table(const BodyAtoms &atoms, int nbody, const double gravity[3], int 
       s[S_MX + c] += m * x[c];
       s[S_MV + c] += m * v[c];
       s[S_F + c] += f[c];
-      s[S_XF + c] += xf[c];
+      s[S_XF + c] += xf[c] + (atoms.t_hydro ? atoms.t_hydro[3 * i + c] : 0.0);
       s[S_L + c] += m * xv[c];
       if (atoms.f_total) s[S_FTOT + c] += atoms.f_total[3 * i + c];
       if (atoms.omega) s[S_SPIN + c] += atoms.omega[3 * i + c];

@@ -46,6 +46,7 @@ struct BodyAtoms {
   const double *v = nullptr;
   const double *omega = nullptr;   // the atom's own spin (for one-atom bodies), may be null
   const double *f_hydro = nullptr;
+  const double *t_hydro = nullptr; // the atom's own hydrodynamic torque (Models 2, 3), may be null
   const double *f_total = nullptr; // everything the host sums for the atom, may be null
   const int *mps = nullptr;        // 1 for an MPS particle, 0 (e.g. a contact sphere)
 };

@@ -105,16 +105,11 @@ double ball_box_volume(double r, double x0, double x1, double y0, double y1, dou
 
 double occupation_rate(const double q[3], double radius, double l0, int dimension)
 {
-  const double h = 0.5 * l0;
-  // the cell in the sphere's frame: q is the cell centre relative to the sphere
-  if (dimension == 2) {
-    const double area = disc_rectangle_area(radius, q[0] - h, q[0] + h, q[1] - h, q[1] + h);
-    return std::min(1.0, std::max(0.0, area / (l0 * l0)));
-  }
-  const double r2 = radius * radius;
-  // quick answers: the cell wholly inside or outside
+  const double h = 0.5 * l0, r2 = radius * radius;
+  // quick answers: the cell wholly inside or outside (q: cell centre
+  // relative to the sphere's)
   double far2 = 0.0, near2 = 0.0;
-  for (int d = 0; d < 3; ++d) {
+  for (int d = 0; d < dimension; ++d) {
     const double lo = q[d] - h, hi = q[d] + h;
     far2 += std::max(lo * lo, hi * hi);
     const double n = lo > 0.0 ? lo : (hi < 0.0 ? -hi : 0.0);
@@ -122,9 +117,12 @@ double occupation_rate(const double q[3], double radius, double l0, int dimensio
   }
   if (far2 <= r2) return 1.0;
   if (near2 >= r2) return 0.0;
-  const double v = ball_box_volume(radius, q[0] - h, q[0] + h, q[1] - h, q[1] + h, q[2] - h,
-                                   q[2] + h);
-  return std::min(1.0, std::max(0.0, v / (l0 * l0 * l0)));
+  const double cell = dimension == 2 ? l0 * l0 : l0 * l0 * l0;
+  const double inside =
+      dimension == 2
+          ? disc_rectangle_area(radius, q[0] - h, q[0] + h, q[1] - h, q[1] + h)
+          : ball_box_volume(radius, q[0] - h, q[0] + h, q[1] - h, q[1] + h, q[2] - h, q[2] + h);
+  return std::min(1.0, std::max(0.0, inside / cell));
 }
 
 }  // namespace mps

@@ -73,7 +73,7 @@ void Projection::explicit_stage(ParticleView &p, Exchange &exchange, double dt, 
   const double *g = cfg_.gravity;
   std::vector<double> &accel = accel_;
   accel.assign(3 * p.nlocal, 0.0);
-  if (cfg_.nu > 0.0) {
+  if (cfg_.nu > 0.0 || p.viscosity) {
     // only the viscous term needs neighbours: an inviscid run skips the search
     exchange.forward({}, {p.v});
     // the projection's pairs are still the right ones when no atom changed
@@ -90,7 +90,8 @@ void Projection::explicit_stage(ParticleView &p, Exchange &exchange, double dt, 
       if (p.kind[i] != KIND_FLUID) continue;
       double lap[3];
       ops_.laplacian(list_, p.v, i, lap);   // eq. 1.4 on u
-      for (int d = 0; d < 3; ++d) accel[3 * i + d] = cfg_.nu * lap[d];
+      const double nu = p.viscosity ? p.viscosity[i] : cfg_.nu;
+      for (int d = 0; d < 3; ++d) accel[3 * i + d] = nu * lap[d];
     }
   }
   const int dim = cfg_.dimension;

@@ -93,6 +93,9 @@ struct ParticleView {
   // and velocities as they are.
   const double *solid_shift = nullptr;
   const double *solid_velocity = nullptr;
+  // kinematic viscosity of each local particle (the mixture particles of
+  // Model 3, eq. 3.2.37); nullptr: FluidConfig::nu for all
+  const double *viscosity = nullptr;
 };
 
 // What the projection gives each local solid particle: the acceleration it

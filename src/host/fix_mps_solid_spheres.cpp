@@ -1,0 +1,325 @@
+// fix mps/solid, Models 2 and 3 (doc/coupling.md, doc/theory.md "Models 2
+// and 3"): large host granular spheres (discs in 2D) that the water
+// overlaps.  Each MPS step:
+//   1. before the explicit stage, the water each sphere overlaps relaxes to
+//      the sphere's rigid velocity by its occupation rate (eq. 3.2.38), and
+//      the sphere takes the opposite impulse (mps::SphereExchange);
+//   2. Model 3: the overlapped water is a mixture particle of the sphere's
+//      density and viscosity during the step (eq. 3.2.37);
+//   3. after the projection, the sphere takes the force the projection gave
+//      the volume it displaces (the pressure force: buoyancy and more).
+// Every rank holds every sphere (a table summed over ranks), and each water
+// particle counts on the rank that owns it, so each pair counts once.
+#include "host/fix_mps_solid.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "host/fix_mps.h"
+#include "mps/error.h"
+#include "mps/occupation.h"
+#include "mps/sphere_exchange.h"
+
+using namespace LAMMPS_NS;
+using mpsdem::format;
+
+namespace {
+enum { F_TOTAL = 0, F_PRESSURE = 3, F_EXCHANGE = 6, T_TOTAL = 9 };
+enum { D_WATER = 0, D_SPHERES = 3, D_STAB_PRESSURE = 6, D_STAB_ARTIFICIAL = 7 };
+constexpr int SPHERE_VALUES = 11;   // x, v, omega, radius, mass
+}  // namespace
+
+// the spheres' state, on every rank, by body row
+void FixMPSSolid::gather_spheres()
+{
+  const int n = bodies_.count();
+  std::vector<double> mine(static_cast<size_t>(n) * SPHERE_VALUES, 0.0), all(mine.size(), 0.0);
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    double *s = &mine[static_cast<size_t>(bodies_.row(body_key(i))) * SPHERE_VALUES];
+    for (int c = 0; c < 3; ++c) {
+      s[c] = atom->x[i][c];
+      s[3 + c] = atom->v[i][c];
+      s[6 + c] = atom->omega[i][c];
+    }
+    s[9] = atom->radius[i];
+    s[10] = atom->rmass[i];
+  }
+  MPI_Allreduce(mine.data(), all.data(), static_cast<int>(all.size()), MPI_DOUBLE, MPI_SUM, world);
+  spheres_.resize(n);
+  const int dim = domain->dimension;
+  for (int b = 0; b < n; ++b) {
+    const double *s = &all[static_cast<size_t>(b) * SPHERE_VALUES];
+    Sphere &sp = spheres_[b];
+    for (int c = 0; c < 3; ++c) {
+      sp.x[c] = s[c];
+      sp.v[c] = s[3 + c];
+      sp.omega[c] = s[6 + c];
+    }
+    if (dim == 2) sp.x[2] = sp.v[2] = sp.omega[0] = sp.omega[1] = 0.0;
+    sp.radius = s[9];
+    sp.mass = s[10];
+    sp.rho = rho_ > 0.0 ? rho_ : sp.mass / mps::sphere_volume(sp.radius, dim);
+  }
+}
+
+// the water cells each sphere overlaps, over local (and ghost) fluid atoms
+void FixMPSSolid::find_overlaps(bool with_ghosts)
+{
+  overlaps_.clear();
+  const int dim = domain->dimension;
+  const double l0 = fluid_->l0();
+  const int n = with_ghosts ? atom->nlocal + atom->nghost : atom->nlocal;
+  const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
+  const double prd[3] = {domain->xprd, domain->yprd, domain->zprd};
+  for (int i = 0; i < n; ++i) {
+    if (fluid_->kind_of_fluid_groups(i) != mps::KIND_FLUID) continue;
+    for (size_t h = 0; h < spheres_.size(); ++h) {
+      const Sphere &s = spheres_[h];
+      const double reach = mps::occupation_reach(s.radius, l0);
+      Overlap o;
+      bool near = true;
+      for (int c = 0; c < 3; ++c) {
+        double d = c < dim ? atom->x[i][c] - s.x[c] : 0.0;
+        if (periodic[c] && std::fabs(d) > 0.5 * prd[c]) d -= std::copysign(prd[c], d);
+        if (std::fabs(d) >= reach) near = false;
+        o.q[c] = d;
+      }
+      if (!near) continue;
+      o.eps = mps::occupation_rate(o.q, s.radius, l0, dim);
+      if (o.eps <= 0.0) continue;
+      o.atom = i;
+      o.sphere = static_cast<int>(h);
+      overlaps_.push_back(o);
+    }
+  }
+}
+
+void FixMPSSolid::exchange_momentum(double dt_mps, std::vector<double> &viscosity)
+{
+  const double t0 = MPI_Wtime();
+  const int dim = domain->dimension, n = bodies_.count();
+  const double l0 = fluid_->l0(), rho_l = fluid_->fluid_density();
+  const double m_water = rho_l * std::pow(l0, dim);
+  mixture_valid_ = false;   // the atoms' indices may change from here on
+  gather_spheres();
+  find_overlaps(true);
+
+  // the exchange sums over owned water, then over ranks
+  std::vector<mps::SphereExchange> ex(n);
+  for (const Overlap &o : overlaps_)
+    if (o.atom < atom->nlocal) ex[o.sphere].add(m_water, o.eps, o.q, atom->v[o.atom]);
+  std::vector<double> mine(static_cast<size_t>(n) * mps::SphereExchange::VALUES), all(mine.size());
+  for (int b = 0; b < n; ++b)
+    std::copy(ex[b].raw(), ex[b].raw() + mps::SphereExchange::VALUES,
+              &mine[static_cast<size_t>(b) * mps::SphereExchange::VALUES]);
+  MPI_Allreduce(mine.data(), all.data(), static_cast<int>(all.size()), MPI_DOUBLE, MPI_SUM, world);
+
+  // each sphere's velocity after the exchange (the same on every rank)
+  std::vector<double> v_new(3 * n), w_new(3 * n);
+  for (double &d : diagnostics_) d = 0.0;
+  for (int b = 0; b < n; ++b) {
+    std::copy(&all[static_cast<size_t>(b) * mps::SphereExchange::VALUES],
+              &all[static_cast<size_t>(b + 1) * mps::SphereExchange::VALUES], ex[b].raw());
+    const Sphere &s = spheres_[b];
+    const double inertia = mps::sphere_inertia(s.mass, s.radius, dim);
+    if (!ex[b].solve(s.mass, inertia, s.v, s.omega, &v_new[3 * b], &w_new[3 * b]))
+      mpsdem::fail_all(error, FLERR, format("fix mps/solid: the momentum exchange of sphere %ld "
+                                            "is singular (mass %g); give the spheres positive "
+                                            "masses", bodies_.key(b), s.mass));
+    if (dim == 2) v_new[3 * b + 2] = w_new[3 * b] = w_new[3 * b + 1] = 0.0;
+    for (int c = 0; c < 3; ++c) diagnostics_[D_SPHERES + c] += s.mass * (v_new[3 * b + c] - s.v[c]);
+  }
+
+  // the water relaxes (eq. 3.2.38), local and ghost atoms alike, from the
+  // velocity it had before any sphere acted; the overlaps are atom-major
+  const bool model3 = model_ == 3;
+  const double mu_l = rho_l * fluid_->viscosity(), mu_s = mu_solid_ < 0.0 ? mu_l : mu_solid_;
+  if (model3) viscosity.assign(atom->nlocal, fluid_->viscosity());
+  double impulse[3] = {0.0, 0.0, 0.0};
+  for (size_t k = 0; k < overlaps_.size();) {
+    const int i = overlaps_[k].atom;
+    double du[3] = {0.0, 0.0, 0.0}, eps = 0.0, rho_s = 0.0, mu = 0.0;
+    for (; k < overlaps_.size() && overlaps_[k].atom == i; ++k) {
+      const Overlap &o = overlaps_[k];
+      double target[3];
+      mps::rigid_velocity(&v_new[3 * o.sphere], &w_new[3 * o.sphere], o.q, target);
+      for (int c = 0; c < dim; ++c) du[c] += o.eps * (target[c] - atom->v[i][c]);
+      eps += o.eps;
+      rho_s += o.eps * spheres_[o.sphere].rho;
+      mu += o.eps * mu_s;
+    }
+    for (int c = 0; c < dim; ++c) atom->v[i][c] += du[c];
+    if (i >= atom->nlocal) continue;
+    for (int c = 0; c < dim; ++c) impulse[c] += m_water * du[c];
+    if (model3) {   // eq. 3.2.37 for the density and the dynamic viscosity
+      const double share = eps > 1.0 ? 1.0 / eps : 1.0;
+      const double rho_bar = (1.0 - eps * share) * rho_l + share * rho_s;
+      viscosity[i] = ((1.0 - eps * share) * mu_l + share * mu) / rho_bar;
+    }
+  }
+  MPI_Allreduce(impulse, &diagnostics_[D_WATER], 3, MPI_DOUBLE, MPI_SUM, world);
+
+  // the spheres' opposite impulse, as a force held over the MPS step
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const int b = bodies_.row(body_key(i));
+    const Sphere &s = spheres_[b];
+    const double inertia = mps::sphere_inertia(s.mass, s.radius, dim);
+    for (int c = 0; c < 3; ++c) {
+      force_[i][F_EXCHANGE + c] = s.mass * (v_new[3 * b + c] - s.v[c]) / dt_mps;
+      force_[i][T_TOTAL + c] = inertia * (w_new[3 * b + c] - s.omega[c]) / dt_mps;
+    }
+  }
+  fluid_->add_coupling_time(MPI_Wtime() - t0);
+}
+
+void FixMPSSolid::before_projection()
+{
+  const double t0 = MPI_Wtime();
+  gather_spheres();
+  find_overlaps(true);
+  ustar_.clear();
+  for (const Overlap &o : overlaps_)
+    if (o.atom < atom->nlocal)
+      for (int c = 0; c < 3; ++c) ustar_.push_back(atom->v[o.atom][c]);
+  mixture_valid_ = false;
+  if (model_ == 3) {
+    const double rho_l = fluid_->fluid_density();
+    const int nall = atom->nlocal + atom->nghost;
+    rho_mix_.assign(nall, -1.0);
+    std::vector<double> eps(nall, 0.0), rho_s(nall, 0.0);
+    for (const Overlap &o : overlaps_) {
+      eps[o.atom] += o.eps;
+      rho_s[o.atom] += o.eps * spheres_[o.sphere].rho;
+    }
+    for (int i = 0; i < nall; ++i) {
+      if (eps[i] <= 0.0) continue;
+      const double share = eps[i] > 1.0 ? 1.0 / eps[i] : 1.0;   // spheres in contact
+      rho_mix_[i] = (1.0 - eps[i] * share) * rho_l + share * rho_s[i];   // eq. 3.2.37
+    }
+    mixture_valid_ = true;
+  }
+  fluid_->add_coupling_time(MPI_Wtime() - t0);
+}
+
+double FixMPSSolid::mixture_density(int i, double base) const
+{
+  if (!mixture_valid_ || i < 0 || i >= static_cast<int>(rho_mix_.size()) || rho_mix_[i] < 0.0)
+    return base;
+  return rho_mix_[i];
+}
+
+// F_h = sum_j eps_hj m_j a_j over the displaced volume, a_j the acceleration
+// the projection gave water particle j (pressure and stabilisers) and m_j the
+// mass of its share of the sphere's volume: rho_l l0^d (Model 2: the
+// pressure force -V grad P of the water, buoyancy included) or rho_s l0^d
+// (Model 3: the acceleration of the mixture particle is the solid's too)
+void FixMPSSolid::after_projection(double dt_mps)
+{
+  const double t0 = MPI_Wtime();
+  const int dim = domain->dimension, n = bodies_.count();
+  const double cell = std::pow(fluid_->l0(), dim), rho_l = fluid_->fluid_density();
+  constexpr int W = 8;   // force, torque, |pressure| and |stabiliser| sums
+  std::vector<double> mine(static_cast<size_t>(n) * W, 0.0), all(mine.size(), 0.0);
+  const mps::StabiliserStats &st = fluid_->projection().stabiliser_stats();
+  const bool stats = static_cast<int>(st.pressure.size()) == atom->nlocal;
+  size_t k = 0;
+  for (const Overlap &o : overlaps_) {
+    if (o.atom >= atom->nlocal) continue;
+    const double m = (model_ == 3 ? spheres_[o.sphere].rho : rho_l) * cell;
+    double f[3] = {0.0, 0.0, 0.0};
+    for (int c = 0; c < dim; ++c) f[c] = o.eps * m * (atom->v[o.atom][c] - ustar_[3 * k + c]) / dt_mps;
+    ++k;
+    double *s = &mine[static_cast<size_t>(o.sphere) * W];
+    for (int c = 0; c < 3; ++c) s[c] += f[c];
+    s[3] += o.q[1] * f[2] - o.q[2] * f[1];
+    s[4] += o.q[2] * f[0] - o.q[0] * f[2];
+    s[5] += o.q[0] * f[1] - o.q[1] * f[0];
+    if (stats) {
+      s[6] += o.eps * st.pressure[o.atom];
+      s[7] += o.eps * st.artificial[o.atom];
+    }
+  }
+  MPI_Allreduce(mine.data(), all.data(), static_cast<int>(all.size()), MPI_DOUBLE, MPI_SUM, world);
+  diagnostics_[D_STAB_PRESSURE] = diagnostics_[D_STAB_ARTIFICIAL] = 0.0;
+  for (int b = 0; b < n; ++b) {
+    diagnostics_[D_STAB_PRESSURE] += all[static_cast<size_t>(b) * W + 6];
+    diagnostics_[D_STAB_ARTIFICIAL] += all[static_cast<size_t>(b) * W + 7];
+  }
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const double *s = &all[static_cast<size_t>(bodies_.row(body_key(i))) * W];
+    for (int c = 0; c < 3; ++c) {
+      force_[i][F_PRESSURE + c] = s[c];
+      force_[i][F_TOTAL + c] = force_[i][F_EXCHANGE + c] + s[c];
+      force_[i][T_TOTAL + c] += s[3 + c];
+    }
+  }
+  fluid_->add_coupling_time(MPI_Wtime() - t0);
+}
+
+// at the start: spheres large against l0, masses that match rho, no sphere
+// inside another or in a wall
+void FixMPSSolid::check_spheres()
+{
+  const int dim = domain->dimension;
+  const double l0 = fluid_->l0();
+  gather_spheres();
+  const int n = static_cast<int>(spheres_.size());
+  for (int b = 0; b < n; ++b) {
+    const Sphere &s = spheres_[b];
+    if (2.0 * s.radius < 2.0 * l0 * (1.0 - 1e-9))
+      mpsdem::fail_all(error, FLERR, format(
+          "fix mps/solid: sphere %ld has diameter %g, less than 2 l0 = %g: Model %d needs spheres "
+          "that cover several water particles; use model 1 or 4 (clusters of MPS atoms) for "
+          "grains this small, or refine l0", bodies_.key(b), 2.0 * s.radius, 2.0 * l0, model_));
+    const double volume = mps::sphere_volume(s.radius, dim);
+    if (rho_ > 0.0 && std::fabs(s.mass / (rho_ * volume) - 1.0) > 1e-3)
+      mpsdem::fail_all(error, FLERR, format(
+          "fix mps/solid: sphere %ld has mass %g, not rho %s = %g: the water it displaces is "
+          "weighed against it; set its mass (set ... mass %g)%s", bodies_.key(b), s.mass,
+          dim == 2 ? "pi r^2 (per unit depth, as the MPS masses rho l0^2)" : "4/3 pi r^3",
+          rho_ * volume, rho_ * volume,
+          dim == 2 ? ", or in 2D 'set ... density/disc' (LAMMPS) or 'set ... density' (LIGGGHTS)"
+                   : ""));
+    for (int h = b + 1; h < n; ++h) {
+      const Sphere &o = spheres_[h];
+      double d2 = 0.0;
+      for (int c = 0; c < dim; ++c) {
+        double d = s.x[c] - o.x[c];
+        const int periodic = c == 0 ? domain->xperiodic : c == 1 ? domain->yperiodic : domain->zperiodic;
+        const double prd = c == 0 ? domain->xprd : c == 1 ? domain->yprd : domain->zprd;
+        if (periodic && std::fabs(d) > 0.5 * prd) d -= std::copysign(prd, d);
+        d2 += d * d;
+      }
+      const double touch = s.radius + o.radius;
+      if (d2 < touch * touch * (1.0 - 1e-9))
+        mpsdem::fail_all(error, FLERR, format(
+            "fix mps/solid: spheres %ld and %ld overlap at the start (centres %g apart, radii "
+            "%g and %g); place them at least r1 + r2 apart", bodies_.key(b), bodies_.key(h),
+            std::sqrt(d2), s.radius, o.radius));
+    }
+  }
+  // a wall or dummy particle inside a sphere: the sphere was placed in the wall
+  long inside = 0;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const int kind = fluid_->kind_of_fluid_groups(i);
+    if (kind != mps::KIND_WALL && kind != mps::KIND_DUMMY) continue;
+    for (const Sphere &s : spheres_) {
+      double d2 = 0.0;
+      for (int c = 0; c < dim; ++c) d2 += (atom->x[i][c] - s.x[c]) * (atom->x[i][c] - s.x[c]);
+      if (d2 < s.radius * s.radius * (1.0 - 1e-6)) {
+        ++inside;
+        break;
+      }
+    }
+  }
+  long total = 0;
+  MPI_Allreduce(&inside, &total, 1, MPI_LONG, MPI_SUM, world);
+  if (total > 0)
+    mpsdem::fail_all(error, FLERR, format(
+        "fix mps/solid: %ld wall or dummy particles lie inside the spheres at the start: a "
+        "sphere overlaps a wall; move the spheres at least their radius away from the wall "
+        "particles", total));
+}
