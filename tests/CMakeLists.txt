@@ -102,3 +102,23 @@ add_test(NAME coupling_sinking_liggghts COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR
 add_test(NAME coupling_model4_lammps COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/coupling/check.py model4 lammps)
 set_tests_properties(${MPSDEM_COUPLING_TESTS} coupling_neutral_lammps coupling_sinking_liggghts
   coupling_model4_lammps PROPERTIES ENVIRONMENT "${MPSDEM_ENV}" TIMEOUT 600)
+
+# solids in the water, part 2 (fix mps/solid models 2 and 3): one large disc
+# in a tank the water fills
+foreach(host lammps liggghts)
+  foreach(test momentum parity restart)
+    add_test(NAME spheres_${test}_${host}
+             COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/spheres/check.py ${test} ${host})
+    list(APPEND MPSDEM_SPHERE_TESTS spheres_${test}_${host})
+  endforeach()
+endforeach()
+add_test(NAME spheres_momentum_np2_lammps
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/spheres/check.py momentum lammps 2)
+add_test(NAME spheres_neutral_model2_lammps
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/spheres/check.py neutral lammps 2)
+add_test(NAME spheres_neutral_model3_liggghts
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/spheres/check.py neutral liggghts 3)
+add_test(NAME spheres_sinking_lammps COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/spheres/check.py sinking lammps)
+list(APPEND MPSDEM_SPHERE_TESTS spheres_momentum_np2_lammps spheres_neutral_model2_lammps
+  spheres_neutral_model3_liggghts spheres_sinking_lammps)
+set_tests_properties(${MPSDEM_SPHERE_TESTS} PROPERTIES ENVIRONMENT "${MPSDEM_ENV}" TIMEOUT 600)

@@ -154,6 +154,77 @@ CASES += [
 ]
 CASES[-1]["fluid"] = "nowater"
 
+# the tank filled with water and one or two large discs (host granular
+# atoms of type 4) coupled by fix mps/solid {solid} (Models 2 and 3)
+SPHERES = """
+units       si
+dimension   2
+boundary    f f p
+atom_style  {astyle}
+atom_modify map array sort 0 0.0
+region      box block -0.04 0.24 -0.04 0.3 -0.005 0.005 units box
+create_box  4 box
+lattice     sq 0.01 origin 0.5 0.5 0.0
+region      water block 0 0.2 0 0.15 -0.005 0.005 units box
+region      wallring block -0.01 0.21 -0.01 0.2 -0.005 0.005 units box
+region      inner block 0 0.2 0 0.3 -0.005 0.005 side out units box
+region      wall intersect 2 wallring inner
+region      dumbox block -0.04 0.24 -0.04 0.2 -0.005 0.005 units box
+region      notwall block -0.01 0.21 -0.01 0.3 -0.005 0.005 side out units box
+region      dummy intersect 2 dumbox notwall
+create_atoms 1 region water
+create_atoms 2 region wall
+create_atoms 3 region dummy
+set         group all diameter 0.01
+set         group all mass 0.1
+{spheres}
+group       water type 1
+group       wall type 2
+group       dummy type 3
+group       discs type 4
+neighbor    0.005 bin
+neigh_modify delay 0 every 1 check yes binsize 0.02
+timestep    1e-3
+fix         water water mps l0 0.01 rho 1000 nu 1e-6 gravity 0 -9.81 0 wall wall dummy dummy
+fix         ball discs mps/solid water {solid}
+{integrate}
+run         3
+"""
+SPHERE_HOSTS = {
+    "lammps": {"astyle": "sphere", "integrate": "fix move discs nve/sphere disc"},
+    "liggghts": {"astyle": "granular", "integrate": "fix move discs nve/sphere"},
+}
+
+
+def disc(x, y, d, rho=2650.0):
+    """Commands that create a disc of diameter d and a mass of density rho per unit depth."""
+    return (f"create_atoms 4 single {x} {y} 0.0 units box\n"
+            f"set atom $(count(all)) diameter {d}\n"
+            f"set atom $(count(all)) mass {rho * 3.141592653589793 * (0.5 * d) ** 2!r}")
+
+
+def sphere_case(name, expect, spheres=disc(0.1, 0.07, 0.04), solid="model 3", integrate=True,
+                hosts=("lammps", "liggghts")):
+    return dict(name=name, expect=expect, spheres=spheres, solid=solid, integrate=integrate,
+                hosts=hosts, base="spheres")
+
+
+CASES += [
+    sphere_case("sphere smaller than 2 l0", "less than 2 l0 = 0.02: Model 3 needs spheres",
+                spheres=disc(0.1, 0.07, 0.015)),
+    sphere_case("spheres overlapping at the start", "overlap at the start",
+                spheres=disc(0.1, 0.07, 0.04) + "\n" + disc(0.13, 0.07, 0.04), solid="model 2"),
+    sphere_case("sphere in a wall", "lie inside the spheres at the start: a sphere overlaps a wall",
+                spheres=disc(0.01, 0.07, 0.04)),
+    sphere_case("sphere group without an integrator", "are not integrated by any host fix",
+                integrate=False),
+    sphere_case("sphere mass against rho", "has mass", solid="model 3 rho 1000"),
+    sphere_case("solid viscosity in model 2", "model 2 keeps the water single-phase",
+                solid="model 2 viscosity 1.0", hosts=("lammps",)),
+    sphere_case("sphere model with clusters", "take each sphere as its own body",
+                solid="model 2 body molecule", hosts=("lammps",)),
+]
+
 # inputs that run but deserve a warning: (name, expected text, case kwargs)
 WARNINGS = [
     case("dummy rows too few for re", "the dummy rows probably do not cover re = 2.1 l0",
@@ -173,7 +244,11 @@ NO_WARNING = [
 
 def run_case(c, host, work):
     """Runs one case on one host; returns the launcher's exit code and output."""
-    if c.get("base") == "body":
+    if c.get("base") == "spheres":
+        h = SPHERE_HOSTS[host]
+        text = SPHERES.format(astyle=h["astyle"], spheres=c["spheres"], solid=c["solid"],
+                              integrate=h["integrate"] if c["integrate"] else "")
+    elif c.get("base") == "body":
         h = BODY_HOSTS[host]
         text = BODY.format(astyle=h["astyle"], ghost=h["ghost"], rigid_fix=h["rigid"] if c["rigid"] else "",
                            body=c["body"], solid=c["solid"], dt=c["dt"],
