@@ -50,6 +50,7 @@ add_compile_options(-fmacro-prefix-map=${CMAKE_SOURCE_DIR}/=)
 set(MPSDEM_HOST_SOURCES
   src/host/fix_mps.cpp
   src/host/fix_mps_solid.cpp
+  src/host/fix_mps_solid_spheres.cpp
   src/host/compute_mps_probe.cpp
   src/host/compute_mps_front.cpp
   src/host/dump_mps_h5.cpp

@@ -63,6 +63,8 @@ FixMPSSolid::FixMPSSolid(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg
     error->all(FLERR, "fix mps/solid: 'viscosity' is the solid viscosity of model 3's mixture "
                       "particles; models 1 and 4 solve the solids as rows of the PPE");
   }
+  if (depth_given_ && (!spheres || domain->dimension != 2))
+    error->all(FLERR, "fix mps/solid: 'depth' is the slab depth of a 2D run with models 2 and 3");
   if (model_ == 2 && mu_solid_ >= 0.0)
     error->all(FLERR, "fix mps/solid: 'viscosity' is the solid viscosity of model 3's mixture "
                       "particles; model 2 keeps the water single-phase");
@@ -155,6 +157,10 @@ void FixMPSSolid::parse_arguments(int narg, char **arg)
                               "atom its own body") == 1;
   });
   kw.add("contact", 1, [&](char **v) { contact_group_ = v[0]; });
+  kw.add("depth", 1, [&](char **v) {
+    depth_ = kw.in_range("depth", v[0], 0.0, INFINITY, true, false, "");
+    depth_given_ = true;
+  });
   kw.add("viscosity", 1, [&](char **v) {
     mu_solid_ = kw.in_range("viscosity", v[0], 0.0, INFINITY, true, false, "");
   });

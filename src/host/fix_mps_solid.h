@@ -98,6 +98,7 @@ class FixMPSSolid : public Fix {
   double rho_ = -1.0;
   bool body_by_atom_ = false;        // body atom: every atom its own body (grains)
   bool body_given_ = false;
+  bool depth_given_ = false;
   std::string contact_group_;
   int contact_bit_ = 0;
   double youngs_ = -1.0, poisson_ = 0.25;   // hertz E nu: for the DEM-step check only
@@ -120,6 +121,10 @@ class FixMPSSolid : public Fix {
   bool mixture_valid_ = false;
   std::vector<double> ustar_;       // u* of each local overlap's atom, 3 per overlap
   double mu_solid_ = -1.0;          // Model 3's solid viscosity, < 0: the water's
+  // 2D: the depth of the slab the plane stands for (the MPS masses are
+  // rho l0^2 depth, a disc's rho pi r^2 depth); 1 in 3D
+  double depth_ = 1.0;
+  double slab_depth() const { return domain->dimension == 2 ? depth_ : 1.0; }
   double diagnostics_[8] = {0, 0, 0, 0, 0, 0, 0, 0};   // exchange impulses, stab sums
 };
 

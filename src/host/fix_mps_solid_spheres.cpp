@@ -59,7 +59,7 @@ void FixMPSSolid::gather_spheres()
     if (dim == 2) sp.x[2] = sp.v[2] = sp.omega[0] = sp.omega[1] = 0.0;
     sp.radius = s[9];
     sp.mass = s[10];
-    sp.rho = rho_ > 0.0 ? rho_ : sp.mass / mps::sphere_volume(sp.radius, dim);
+    sp.rho = rho_ > 0.0 ? rho_ : sp.mass / (mps::sphere_volume(sp.radius, dim) * slab_depth());
   }
 }
 
@@ -100,7 +100,7 @@ void FixMPSSolid::exchange_momentum(double dt_mps, std::vector<double> &viscosit
   const double t0 = MPI_Wtime();
   const int dim = domain->dimension, n = bodies_.count();
   const double l0 = fluid_->l0(), rho_l = fluid_->fluid_density();
-  const double m_water = rho_l * std::pow(l0, dim);
+  const double m_water = rho_l * std::pow(l0, dim) * slab_depth();
   mixture_valid_ = false;   // the atoms' indices may change from here on
   gather_spheres();
   find_overlaps(true);
@@ -219,7 +219,8 @@ void FixMPSSolid::after_projection(double dt_mps)
 {
   const double t0 = MPI_Wtime();
   const int dim = domain->dimension, n = bodies_.count();
-  const double cell = std::pow(fluid_->l0(), dim), rho_l = fluid_->fluid_density();
+  const double cell = std::pow(fluid_->l0(), dim) * slab_depth();
+  const double rho_l = fluid_->fluid_density();
   constexpr int W = 8;   // force, torque, |pressure| and |stabiliser| sums
   std::vector<double> mine(static_cast<size_t>(n) * W, 0.0), all(mine.size(), 0.0);
   const mps::StabiliserStats &st = fluid_->projection().stabiliser_stats();
@@ -274,15 +275,14 @@ void FixMPSSolid::check_spheres()
           "fix mps/solid: sphere %ld has diameter %g, less than 2 l0 = %g: Model %d needs spheres "
           "that cover several water particles; use model 1 or 4 (clusters of MPS atoms) for "
           "grains this small, or refine l0", bodies_.key(b), 2.0 * s.radius, 2.0 * l0, model_));
-    const double volume = mps::sphere_volume(s.radius, dim);
+    const double volume = mps::sphere_volume(s.radius, dim) * slab_depth();
     if (rho_ > 0.0 && std::fabs(s.mass / (rho_ * volume) - 1.0) > 1e-3)
       mpsdem::fail_all(error, FLERR, format(
           "fix mps/solid: sphere %ld has mass %g, not rho %s = %g: the water it displaces is "
           "weighed against it; set its mass (set ... mass %g)%s", bodies_.key(b), s.mass,
-          dim == 2 ? "pi r^2 (per unit depth, as the MPS masses rho l0^2)" : "4/3 pi r^3",
+          dim == 2 ? format("pi r^2 depth (depth %g)", slab_depth()).c_str() : "4/3 pi r^3",
           rho_ * volume, rho_ * volume,
-          dim == 2 ? ", or in 2D 'set ... density/disc' (LAMMPS) or 'set ... density' (LIGGGHTS)"
-                   : ""));
+          dim == 2 ? ", or give the slab's depth with the keyword 'depth'" : ""));
     for (int h = b + 1; h < n; ++h) {
       const Sphere &o = spheres_[h];
       double d2 = 0.0;
