@@ -4,8 +4,12 @@ repulsion-based model (--scheme CMPS-HS-HL-ECS) with DS (the default
 MPS-HS-HL-ECS-GC-DS); --set model=2 runs Model 2 on the same scene.
 
 Metrics:
-  t_kiss         first time the disks' centres come within d + l0/10 (s);
-                 None if they never touch
+  t_kiss         first time the gap between the disks' surfaces is below
+                 l0/2, so that no water particle fits between them (s); None
+                 if it never is
+  t_contact      first time the disks touch (gap <= 0, the host's contact), s
+  gap_min, t_gap_min
+                 the smallest gap over the run (in l0) and when
   settled        1 when both disks are within d of the floor (bottom below d)
                  at t_end, else 0
   v_noise        high-pass RMS of B's vertical velocity while drafting (from
@@ -58,9 +62,11 @@ def metrics(rundir, variables_, log):
     if not rows:
         return m
     t = [r[0] * dt for r in rows]
-    gap = [math.hypot(r[1] - r[5], r[2] - r[6]) for r in rows]
-    touch = D + 0.1 * l0
-    m["t_kiss"] = next((ti for ti, g in zip(t, gap) if g <= touch), None)
+    gap = [math.hypot(r[1] - r[5], r[2] - r[6]) - D for r in rows]
+    m["t_kiss"] = next((ti for ti, g in zip(t, gap) if g < 0.5 * l0), None)
+    m["t_contact"] = next((ti for ti, g in zip(t, gap) if g <= 0.0), None)
+    k_min = min(range(len(gap)), key=lambda k: gap[k])
+    m["gap_min"], m["t_gap_min"] = gap[k_min] / l0, t[k_min]
     t_end = t[-1]
     m["t_last"] = t_end
     m["y_end_A"], m["y_end_B"] = rows[-1][2], rows[-1][6]
