@@ -63,7 +63,9 @@ void FixMPSSolid::gather_spheres()
   }
 }
 
-// the water cells each sphere overlaps, over local (and ghost) fluid atoms
+// the water cells each sphere overlaps, over local (and ghost) fluid atoms;
+// the spheres are binned on a grid of cells at least twice the largest reach
+// wide, so that a water particle looks in its own cell and the adjacent ones
 void FixMPSSolid::find_overlaps(bool with_ghosts)
 {
   overlaps_.clear();
@@ -72,26 +74,67 @@ void FixMPSSolid::find_overlaps(bool with_ghosts)
   const int n = with_ghosts ? atom->nlocal + atom->nghost : atom->nlocal;
   const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
   const double prd[3] = {domain->xprd, domain->yprd, domain->zprd};
+  double reach_max = 0.0;
+  for (const Sphere &s : spheres_) reach_max = std::max(reach_max, mps::occupation_reach(s.radius, l0));
+  int cells[3] = {1, 1, 1};
+  double width[3] = {prd[0], prd[1], prd[2]};
+  for (int c = 0; c < dim; ++c) {
+    cells[c] = std::max(1, static_cast<int>(std::floor(prd[c] / (2.0 * reach_max))));
+    width[c] = prd[c] / cells[c];
+  }
+  auto cell_of = [&](const double *x, int c) {
+    int k = static_cast<int>(std::floor((x[c] - domain->boxlo[c]) / width[c]));
+    if (periodic[c]) return ((k % cells[c]) + cells[c]) % cells[c];
+    return std::max(0, std::min(cells[c] - 1, k));
+  };
+  std::vector<std::vector<int>> bins(static_cast<size_t>(cells[0]) * cells[1] * cells[2]);
+  for (size_t h = 0; h < spheres_.size(); ++h) {
+    int k[3] = {0, 0, 0};
+    for (int c = 0; c < dim; ++c) k[c] = cell_of(spheres_[h].x, c);
+    bins[(static_cast<size_t>(k[2]) * cells[1] + k[1]) * cells[0] + k[0]].push_back(static_cast<int>(h));
+  }
+  // the cells to look in along one dimension: k and its neighbours, each once
+  auto around = [&](int k, int c, int out[3]) {
+    if (cells[c] <= 3) {
+      for (int j = 0; j < cells[c]; ++j) out[j] = j;
+      return cells[c];
+    }
+    int m = 0;
+    for (int j = k - 1; j <= k + 1; ++j) {
+      if (periodic[c]) out[m++] = ((j % cells[c]) + cells[c]) % cells[c];
+      else if (j >= 0 && j < cells[c]) out[m++] = j;
+    }
+    return m;
+  };
   for (int i = 0; i < n; ++i) {
     if (fluid_->kind_of_fluid_groups(i) != mps::KIND_FLUID) continue;
-    for (size_t h = 0; h < spheres_.size(); ++h) {
-      const Sphere &s = spheres_[h];
-      const double reach = mps::occupation_reach(s.radius, l0);
-      Overlap o;
-      bool near = true;
-      for (int c = 0; c < 3; ++c) {
-        double d = c < dim ? atom->x[i][c] - s.x[c] : 0.0;
-        if (periodic[c] && std::fabs(d) > 0.5 * prd[c]) d -= std::copysign(prd[c], d);
-        if (std::fabs(d) >= reach) near = false;
-        o.q[c] = d;
-      }
-      if (!near) continue;
-      o.eps = mps::occupation_rate(o.q, s.radius, l0, dim);
-      if (o.eps <= 0.0) continue;
-      o.atom = i;
-      o.sphere = static_cast<int>(h);
-      overlaps_.push_back(o);
+    int look[3][3], count[3] = {1, 1, 1};
+    for (int c = 0; c < 3; ++c) {
+      look[c][0] = 0;
+      if (c < dim) count[c] = around(cell_of(atom->x[i], c), c, look[c]);
     }
+    for (int a = 0; a < count[2]; ++a)
+      for (int b = 0; b < count[1]; ++b)
+        for (int e = 0; e < count[0]; ++e)
+          for (int h : bins[(static_cast<size_t>(look[2][a]) * cells[1] + look[1][b]) * cells[0] +
+                            look[0][e]]) {
+            const Sphere &s = spheres_[h];
+            const double reach = mps::occupation_reach(s.radius, l0);
+            Overlap o;
+            bool near = true;
+            for (int c = 0; c < 3; ++c) {
+              double d = c < dim ? atom->x[i][c] - s.x[c] : 0.0;
+              if (periodic[c] && std::fabs(d) > 0.5 * prd[c]) d -= std::copysign(prd[c], d);
+              if (std::fabs(d) >= reach) near = false;
+              o.q[c] = d;
+            }
+            if (!near) continue;
+            o.eps = mps::occupation_rate(o.q, s.radius, l0, dim);
+            if (o.eps <= 0.0) continue;
+            o.atom = i;
+            o.sphere = h;
+            overlaps_.push_back(o);
+          }
   }
 }
 

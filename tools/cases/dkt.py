@@ -14,7 +14,7 @@ Metrics:
                  at t_end, else 0
   v_noise        high-pass RMS of B's vertical velocity while drafting (from
                  0.05 s to t_kiss, or to the end): the velocity minus its
-                 running mean over 0.05 s (m/s)
+                 centred running mean over 0.05 s (m/s)
   stab_ratio     the occupation-weighted sum over the run of the stabilising
                  accelerations of the water the disks displace over the sum of
                  its consistent pressure accelerations (fix mps
@@ -44,15 +44,6 @@ def variables(quick):
             "dt": dt_mps / every, "default_scheme": "MPS-HS-HL-ECS-GC-DS"}
 
 
-def running_mean(values, width):
-    half = width // 2
-    out = []
-    for k in range(len(values)):
-        window = values[max(0, k - half):k + half + 1]
-        out.append(sum(window) / len(window))
-    return out
-
-
 def metrics(rundir, variables_, log):
     l0 = float(variables_["l0"])
     dt = float(variables_["dt"])
@@ -77,9 +68,8 @@ def metrics(rundir, variables_, log):
     stop = m["t_kiss"] if m["t_kiss"] is not None else t_end
     pick = [k for k, ti in enumerate(t) if 0.05 <= ti <= stop]
     if len(pick) > 4 and out_dt > 0:
-        vy = [rows[k][8] for k in pick]
-        smooth = running_mean(vy, max(3, int(round(0.05 / out_dt))))
-        m["v_noise"] = math.sqrt(sum((a - b) ** 2 for a, b in zip(vy, smooth)) / len(vy))
+        width = max(3, int(round(0.05 / out_dt)) | 1)
+        m["v_noise"] = R.high_pass_rms([rows[k][8] for k in pick], width)
     pressure = sum(r[9] for r in rows)
     m["stab_ratio"] = sum(r[10] for r in rows) / pressure if pressure > 0 else None
     late = [r for ti, r in zip(t, rows) if ti >= t_end - 0.5]
