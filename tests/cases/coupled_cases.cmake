@@ -1,10 +1,11 @@
 # Quick variants of the coupled cases (fix mps/solid; tools/cases/*.py):
-# the cylinder dam break with Models 1 and 4 on both hosts, the heavy
-# sediment on both hosts, the 3D block dump on 2 ranks.
+# the cylinder dam break with Models 1-4 on both hosts, the heavy sediment on
+# both hosts, the 3D block dump on 2 ranks, the dkt on both hosts, the hopper
+# dump and the settling disk.
 set(MPSDEM_COUPLED_ENV "MPSDEM_BUILD=${CMAKE_BINARY_DIR}")
 set(MPSDEM_COUPLED_TESTS)
 foreach(host lammps liggghts)
-  foreach(model 1 4)
+  foreach(model 1 2 3 4)
     add_test(NAME regression_cylinders_dam_break_quick_model${model}_${host}
              COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/validate cylinders_dam_break --quick
                      --host ${host} --set model=${model} --tag ctest-${host}-m${model})
@@ -21,6 +22,22 @@ endforeach()
 add_test(NAME regression_block_dump_3d_quick_np2
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/validate block_dump_3d --quick --np 2 --tag ctest)
 list(APPEND MPSDEM_COUPLED_TESTS regression_block_dump_3d_quick_np2)
+# Models 2 and 3: dkt on both hosts, hopper_dump and sphere_settling (Model 2 and 3)
+foreach(host lammps liggghts)
+  add_test(NAME regression_dkt_quick_${host}
+           COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/validate dkt --quick --host ${host}
+                   --tag ctest-${host})
+  list(APPEND MPSDEM_COUPLED_TESTS regression_dkt_quick_${host})
+endforeach()
+add_test(NAME regression_hopper_dump_quick
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/validate hopper_dump --quick --tag ctest)
+list(APPEND MPSDEM_COUPLED_TESTS regression_hopper_dump_quick)
+foreach(model 2 3)
+  add_test(NAME regression_sphere_settling_quick_model${model}
+           COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/validate sphere_settling --quick
+                   --set model=${model} --tag ctest-m${model})
+  list(APPEND MPSDEM_COUPLED_TESTS regression_sphere_settling_quick_model${model})
+endforeach()
 set_tests_properties(${MPSDEM_COUPLED_TESTS} PROPERTIES ENVIRONMENT "${MPSDEM_COUPLED_ENV}" TIMEOUT 300)
 # two ranks of a 3D run: CTest runs nothing beside it
 set_tests_properties(regression_block_dump_3d_quick_np2 PROPERTIES PROCESSORS 2 TIMEOUT 600)
