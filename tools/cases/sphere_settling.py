@@ -1,9 +1,11 @@
 """sphere_settling: one disk (d = 2 cm, rho_s = 2650) settling in a liquid of
-nu = 5e-4 m^2/s, DEM-MPS Models 2 and 3 (--set model=2|3), at d / l0 = 5, 10
-or 20 (--set d_over_l0=N).  examples/sphere_settling/README.md.
+nu = 5e-4 m^2/s, DEM-MPS Models 1-4 (--set model=1|2|3|4), at d / l0 = 5,
+10 or 20 (--set d_over_l0=N; give dt=0.2 d / N with it).
+examples/sphere_settling/README.md.
 
 Metrics:
-  u_terminal     mean sinking speed from the disk's height over 0.35-0.6 s (m/s)
+  u_terminal     mean sinking speed from the disk's height over 0.35-0.6 s
+                 (over the second half of shorter runs), m/s
   u_steady       |speed over 0.475-0.6 s / speed over 0.35-0.475 s - 1|: how
                  steady it is
   reynolds       u_terminal d / nu
@@ -49,6 +51,8 @@ def correlation_speed():
 def speed(rows, dt, t0, t1):
     pick = lambda t: min(rows, key=lambda r: abs(r[0] * dt - t))
     a, b = pick(t0), pick(t1)
+    if b[0] <= a[0]:
+        raise ValueError(f"no samples between {t0} and {t1} s")
     return (a[2] - b[2]) / ((b[0] - a[0]) * dt)
 
 
@@ -67,7 +71,7 @@ def metrics(rundir, variables_, log):
     t_end = float(variables_["t_end"])
     if not rows or rows[-1][0] * dt < t_end - 0.01:   # the run reached its end
         return m
-    t0, t1 = (0.2, 0.4) if t_end < WINDOW[1] else WINDOW
+    t0, t1 = WINDOW if t_end >= WINDOW[1] else (0.5 * t_end, t_end)
     mid = 0.5 * (t0 + t1)
     u = speed(rows, dt, t0, t1)
     m["u_terminal"] = u
