@@ -417,3 +417,40 @@ def high_pass_rms(values, width):
         window = values[k - half:k + half + 1]
         resid.append(values[k] - sum(window) / len(window))
     return math.sqrt(sum(r * r for r in resid) / len(resid))
+
+
+def run_in_folder(host, source, files, folder, variables, infile, dump_format=None, np=1,
+                  timeout=1200):
+    """Runs a test input on a launcher in its own folder: copies `files` from
+    the folder `source`, writes format.in (dump_modify d format, the host's
+    spelling) when dump_format is given, passes `variables` as -var, and
+    stops the test with the launcher's output when the run fails.  Returns
+    the folder."""
+    os.makedirs(folder, exist_ok=True)
+    for f in files:
+        shutil.copy(os.path.join(source, f), folder)
+    if dump_format:
+        with open(os.path.join(folder, "format.in"), "w") as f:
+            f.write(f"dump_modify d format {'line ' if host == 'lammps' else ''}\"{dump_format}\"\n")
+    cmd = mpirun_prefix(np) + [launcher(host), "-in", infile, "-log", "log.run", "-screen", "none"]
+    for key, value in variables.items():
+        cmd += ["-var", key, str(value)]
+    proc = subprocess.run(cmd, cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                          errors="replace", timeout=timeout)
+    log = ""
+    if os.path.exists(os.path.join(folder, "log.run")):
+        with open(os.path.join(folder, "log.run"), errors="replace") as f:
+            log = f.read()
+    if proc.returncode != 0 or "ERROR" in log:
+        print(proc.stdout[-3000:])
+        print(log[-3000:])
+        sys.exit(f"FAIL: {os.path.basename(folder)} on {host} did not run")
+    return folder
+
+
+def mean_sinking_speed(rows, dt, t0, t1):
+    """Mean sinking speed between t0 and t1 from a body's height (rows of
+    step, x, y, ...)."""
+    pick = lambda t: min(rows, key=lambda r: abs(r[0] * dt - t))
+    a, b = pick(t0), pick(t1)
+    return (a[2] - b[2]) / ((b[0] - a[0]) * dt)

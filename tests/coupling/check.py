@@ -24,7 +24,6 @@ water, part 1").
 import math
 import os
 import shutil
-import subprocess
 import sys
 import tempfile
 
@@ -49,28 +48,10 @@ SINKING = dict(QUIET, rho_s="2650", nu="5e-3", depth="0.3", height="0.32", cy="0
 
 def run(host, work, variables, infile="in.body", np=1, name="run"):
     """Runs the body input in its own folder; returns the folder."""
-    folder = os.path.join(work, name)
-    os.makedirs(folder, exist_ok=True)
-    for f in ("in.body", "in.body_restart", "body.fixes", "body_blob.fixes", "body.vars", "none.in",
-              "rigid_print.in", "dump_h5.in"):
-        shutil.copy(os.path.join(HERE, f), folder)
-    with open(os.path.join(folder, "format.in"), "w") as f:
-        fmt = '"%d %d %.16g %.16g %.16g %.16g"'
-        f.write(f"dump_modify d format {'line ' if host == 'lammps' else ''}{fmt}\n")
-    cmd = R.mpirun_prefix(np) + [R.launcher(host), "-in", infile, "-log", "log.run", "-screen", "none"]
-    for key, value in dict(HOST_VARS[host], **variables).items():
-        cmd += ["-var", key, str(value)]
-    proc = subprocess.run(cmd, cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                          errors="replace", timeout=1200)
-    log = ""
-    if os.path.exists(os.path.join(folder, "log.run")):
-        with open(os.path.join(folder, "log.run"), errors="replace") as f:
-            log = f.read()
-    if proc.returncode != 0 or "ERROR" in log:
-        print(proc.stdout[-3000:])
-        print(log[-3000:])
-        sys.exit(f"FAIL: {name} on {host} did not run")
-    return folder
+    return R.run_in_folder(host, HERE, ("in.body", "in.body_restart", "body.fixes", "body_blob.fixes", "body.vars", "none.in",
+              "rigid_print.in", "dump_h5.in"), os.path.join(work, name),
+                           dict(HOST_VARS[host], **variables), infile,
+                           dump_format="%d %d %.16g %.16g %.16g %.16g", np=np)
 
 
 def series(folder):
@@ -85,13 +66,6 @@ def dumps(path):
         names = [n for n in cols if n != "id"]
         out[step] = {int(a): [cols[n][k] for n in names] for k, a in enumerate(cols["id"])}
     return out
-
-
-def mean_speed(rows, dt, t0, t1):
-    """Mean sinking speed between t0 and t1 from the body's height."""
-    pick = lambda t: min(rows, key=lambda r: abs(r[0] * dt - t))
-    a, b = pick(t0), pick(t1)
-    return (a[2] - b[2]) / ((b[0] - a[0]) * dt)
 
 
 def momentum(host, work):
@@ -128,8 +102,8 @@ def sinking(host, work):
         rows = series(run(host, work, dict(SINKING, every=str(n), dt=str(dt_mps / n),
                                            out_every=str(10 * n)), name=f"every{n}"))
         dt = dt_mps / n
-        speeds[n] = (mean_speed(rows, dt, 0.15, 0.30), mean_speed(rows, dt, 0.30, 0.45),
-                     mean_speed(rows, dt, 0.20, 0.50))
+        speeds[n] = (R.mean_sinking_speed(rows, dt, 0.15, 0.30), R.mean_sinking_speed(rows, dt, 0.30, 0.45),
+                     R.mean_sinking_speed(rows, dt, 0.20, 0.50))
         final[n] = rows[-1][2]
         print(f"every {n:2d}: sinking speed {speeds[n][0]:.4f} m/s over 0.15-0.30 s, "
               f"{speeds[n][1]:.4f} over 0.30-0.45 s, {speeds[n][2]:.4f} over 0.2-0.5 s; "
@@ -209,7 +183,7 @@ def model4(host, work):
         extra = {"solid_extra": "contact contact"} if model == 4 else {}
         rows = series(run(host, work, dict(SINKING, model=str(model), dt="1e-3", out_every="10",
                                            t_end="0.3", **extra), name=f"model{model}"))
-        speeds[model] = mean_speed(rows, 1e-3, 0.1, 0.3)
+        speeds[model] = R.mean_sinking_speed(rows, 1e-3, 0.1, 0.3)
     gap = abs(speeds[4] / speeds[1] - 1.0)
     print(f"sinking speed over 0.1-0.3 s: Model 1 {speeds[1]:.4f} m/s, Model 4 {speeds[4]:.4f} m/s "
           f"({gap:.2%} apart; limit 5 %)")

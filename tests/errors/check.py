@@ -46,16 +46,16 @@ run         {steps}
 """
 
 
-# the tank with a disc of solid atoms (molecule 1) and a contact sphere
-# (molecule 1, type 5), coupled by fix mps/solid {solid}
-BODY = """
+# a tank 0.2 m wide with 0.15 m of water, walls to 0.2 m, for the bodies and
+# spheres below ({ntypes} atom types, {astyle} left for the case)
+TANK = """
 units       si
 dimension   2
 boundary    f f p
 atom_style  {astyle}
 atom_modify map array sort 0 0.0
 region      box block -0.04 0.24 -0.04 0.3 -0.005 0.005 units box
-create_box  5 box
+create_box  {ntypes} box
 lattice     sq 0.01 origin 0.5 0.5 0.0
 region      water block 0 0.2 0 0.15 -0.005 0.005 units box
 region      wallring block -0.01 0.21 -0.01 0.2 -0.005 0.005 units box
@@ -67,7 +67,12 @@ region      dummy intersect 2 dumbox notwall
 create_atoms 1 region water
 create_atoms 2 region wall
 create_atoms 3 region dummy
-region      disc cylinder z 0.1 0.07 0.03 -0.005 0.005 units box
+"""
+
+
+# the tank with a disc of solid atoms (molecule 1) and a contact sphere
+# (molecule 1, type 5), coupled by fix mps/solid {solid}
+BODY = TANK.replace("{ntypes}", "5") + """region      disc cylinder z 0.1 0.07 0.03 -0.005 0.005 units box
 {body}
 set         group all diameter 0.01
 set         group all density 1000
@@ -156,26 +161,7 @@ CASES[-1]["fluid"] = "nowater"
 
 # the tank filled with water and one or two large discs (host granular
 # atoms of type 4) coupled by fix mps/solid {solid} (Models 2 and 3)
-SPHERES = """
-units       si
-dimension   2
-boundary    f f p
-atom_style  {astyle}
-atom_modify map array sort 0 0.0
-region      box block -0.04 0.24 -0.04 0.3 -0.005 0.005 units box
-create_box  4 box
-lattice     sq 0.01 origin 0.5 0.5 0.0
-region      water block 0 0.2 0 0.15 -0.005 0.005 units box
-region      wallring block -0.01 0.21 -0.01 0.2 -0.005 0.005 units box
-region      inner block 0 0.2 0 0.3 -0.005 0.005 side out units box
-region      wall intersect 2 wallring inner
-region      dumbox block -0.04 0.24 -0.04 0.2 -0.005 0.005 units box
-region      notwall block -0.01 0.21 -0.01 0.3 -0.005 0.005 side out units box
-region      dummy intersect 2 dumbox notwall
-create_atoms 1 region water
-create_atoms 2 region wall
-create_atoms 3 region dummy
-set         group all diameter 0.01
+SPHERES = TANK.replace("{ntypes}", "4") + """set         group all diameter 0.01
 set         group all mass 0.1
 {spheres}
 group       water type 1

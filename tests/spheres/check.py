@@ -17,7 +17,6 @@ mps/solid Models 2 and 3 (COUPLING.md, issue "Solids in the water, part 2").
 import math
 import os
 import shutil
-import subprocess
 import sys
 import tempfile
 
@@ -42,27 +41,9 @@ SINKING = dict(model="3", rho_s="2650", nu="1e-3", depth="0.42", height="0.44", 
 
 def run(host, work, variables, infile="in.sphere", np=1, name="run"):
     """Runs the disc input in its own folder; returns the folder."""
-    folder = os.path.join(work, name)
-    os.makedirs(folder, exist_ok=True)
-    for f in ("in.sphere", "in.sphere_restart", "sphere.fixes", "restart.vars", "none.in"):
-        shutil.copy(os.path.join(HERE, f), folder)
-    with open(os.path.join(folder, "format.in"), "w") as f:
-        fmt = '"%d %.16g %.16g %.16g %.16g %.16g %.16g %.16g"'
-        f.write(f"dump_modify d format {'line ' if host == 'lammps' else ''}{fmt}\n")
-    cmd = R.mpirun_prefix(np) + [R.launcher(host), "-in", infile, "-log", "log.run", "-screen", "none"]
-    for key, value in dict(HOST_VARS[host], **variables).items():
-        cmd += ["-var", key, str(value)]
-    proc = subprocess.run(cmd, cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                          errors="replace", timeout=1200)
-    log = ""
-    if os.path.exists(os.path.join(folder, "log.run")):
-        with open(os.path.join(folder, "log.run"), errors="replace") as f:
-            log = f.read()
-    if proc.returncode != 0 or "ERROR" in log:
-        print(proc.stdout[-3000:])
-        print(log[-3000:])
-        sys.exit(f"FAIL: {name} on {host} did not run")
-    return folder
+    return R.run_in_folder(host, HERE, ("in.sphere", "in.sphere_restart", "sphere.fixes", "restart.vars", "none.in"), os.path.join(work, name),
+                           dict(HOST_VARS[host], **variables), infile,
+                           dump_format="%d %.16g %.16g %.16g %.16g %.16g %.16g %.16g", np=np)
 
 
 def series(folder):
@@ -110,13 +91,6 @@ def neutral(host, work, model="3"):
     return drift < 0.5 * L0
 
 
-def mean_speed(rows, dt, t0, t1):
-    """Mean sinking speed between t0 and t1 from the disc's height."""
-    pick = lambda t: min(rows, key=lambda r: abs(r[0] * dt - t))
-    a, b = pick(t0), pick(t1)
-    return (a[2] - b[2]) / ((b[0] - a[0]) * dt)
-
-
 def sinking(host, work):
     dt_mps = 1e-3
     speeds, final = {}, {}
@@ -124,8 +98,8 @@ def sinking(host, work):
         dt = dt_mps / n
         rows = series(run(host, work, dict(SINKING, every=str(n), dt=str(dt), out_every=str(10 * n)),
                           name=f"every{n}"))
-        speeds[n] = (mean_speed(rows, dt, 0.3, 0.5), mean_speed(rows, dt, 0.5, 0.7),
-                     mean_speed(rows, dt, 0.3, 0.7))
+        speeds[n] = (R.mean_sinking_speed(rows, dt, 0.3, 0.5), R.mean_sinking_speed(rows, dt, 0.5, 0.7),
+                     R.mean_sinking_speed(rows, dt, 0.3, 0.7))
         final[n] = rows[-1][2]
         print(f"every {n:2d}: sinking speed {speeds[n][0]:.4f} m/s over 0.3-0.5 s, "
               f"{speeds[n][1]:.4f} over 0.5-0.7 s; final height {final[n]:.5f} m")
