@@ -166,10 +166,14 @@ void FixMPSSolid::exchange_momentum(double dt_mps, std::vector<double> &viscosit
               &all[static_cast<size_t>(b + 1) * mps::SphereExchange::VALUES], ex[b].raw());
     const Sphere &s = spheres_[b];
     const double inertia = mps::sphere_inertia(s.mass, s.radius, dim);
+    if (s.mass <= 0.0)
+      mpsdem::fail_all(error, FLERR, format("fix mps/solid: sphere %ld is gone (it left the box "
+                                            "through a non-periodic boundary, or was deleted); "
+                                            "keep the spheres inside the walls", bodies_.key(b)));
     if (!ex[b].solve(s.mass, inertia, s.v, s.omega, &v_new[3 * b], &w_new[3 * b]))
       mpsdem::fail_all(error, FLERR, format("fix mps/solid: the momentum exchange of sphere %ld "
-                                            "is singular (mass %g); give the spheres positive "
-                                            "masses", bodies_.key(b), s.mass));
+                                            "is singular (mass %g, radius %g)", bodies_.key(b),
+                                            s.mass, s.radius));
     if (dim == 2) v_new[3 * b + 2] = w_new[3 * b] = w_new[3 * b + 1] = 0.0;
     for (int c = 0; c < 3; ++c) diagnostics_[D_SPHERES + c] += s.mass * (v_new[3 * b + c] - s.v[c]);
   }
