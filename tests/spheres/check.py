@@ -23,6 +23,8 @@ import tempfile
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "tools"))
 import mpsdem_run as R  # noqa: E402
+sys.path.insert(0, os.path.join(HERE, ".."))
+import judges as J  # noqa: E402
 
 L0 = 0.0025
 RADIUS = 0.01
@@ -101,18 +103,7 @@ def sinking(host, work):
         speeds[n] = (R.mean_sinking_speed(rows, dt, 0.3, 0.5), R.mean_sinking_speed(rows, dt, 0.5, 0.7),
                      R.mean_sinking_speed(rows, dt, 0.3, 0.7))
         final[n] = rows[-1][2]
-        print(f"every {n:2d}: sinking speed {speeds[n][0]:.4f} m/s over 0.3-0.5 s, "
-              f"{speeds[n][1]:.4f} over 0.5-0.7 s; final height {final[n]:.5f} m")
-    ok = True
-    for n in (1, 10):
-        steady = abs(speeds[n][1] / speeds[n][0] - 1.0)
-        print(f"every {n:2d}: steady to {steady:.3%} (limit 5 %)")
-        ok &= speeds[n][0] > 0.05 and steady < 0.05
-    sub = abs(speeds[10][2] / speeds[1][2] - 1.0)
-    gap = abs(final[10] - final[1]) / L0
-    print(f"every 10 against every 1: speed {sub:.3%} apart (limit 3 %), final height {gap:.3f} l0 "
-          "apart (limit 0.5 l0)")
-    return ok and sub < 0.03 and gap < 0.5
+    return J.substeps(speeds, final, L0, ('0.3-0.5', '0.5-0.7'))
 
 
 def parity(host, work):
@@ -120,17 +111,7 @@ def parity(host, work):
                   extra="kernel wendland rtol 1e-10")
     one = {r[0]: r for r in series(run(host, work, common, np=1, name="np1"))}
     two = {r[0]: r for r in series(run(host, work, common, np=2, name="np2"))}
-    steps = sorted(set(one) & set(two))
-    assert len(steps) >= 100, len(steps)
-    one, two = [one[k] for k in steps], [two[k] for k in steps]
-    vscale = max(max(abs(r[3]), abs(r[4])) for r in one)
-    fscale = max(abs(r[7]) for r in one)
-    dx = max(max(abs(a[1] - b[1]), abs(a[2] - b[2])) for a, b in zip(one, two)) / L0
-    dv = max(max(abs(a[3] - b[3]), abs(a[4] - b[4])) for a, b in zip(one, two)) / vscale
-    df = max(max(abs(a[6] - b[6]), abs(a[7] - b[7])) for a, b in zip(one, two)) / fscale
-    print(f"1 vs 2 ranks over 100 steps: position {dx:.2e} l0, velocity {dv:.2e}, force {df:.2e} "
-          "(relative to their largest values; limit 1e-6)")
-    return vscale > 0.0 and max(dx, dv, df) < 1e-6
+    return J.parity(one, two, L0)
 
 
 def restart(host, work):
