@@ -1,7 +1,8 @@
 """dkt: drafting, kissing and tumbling of two disks settling in water
 (dissertation 4.5.3.1, DEM-MPS Model 3; BENCHMARKS.md "dkt").  Compare the
 repulsion-based model (--scheme CMPS-HS-HL-ECS) with DS (the default
-MPS-HS-HL-ECS-GC-DS); --set model=2 runs Model 2 on the same scene.
+MPS-HS-HL-ECS-GC-DS); --set model=2 runs Model 2 on the same scene.  The classic case of Glowinski
+et al. (2001) runs with the --set values listed in examples/dkt/README.md.
 
 Metrics:
   t_kiss         first time the gap between the disks' surfaces is below
@@ -32,7 +33,7 @@ import os
 import mpsdem_run as R
 from cylinders_dam_break import timing
 
-D = 0.02
+D_DISKS = 0.02
 
 
 def variables(quick):
@@ -46,6 +47,7 @@ def variables(quick):
 
 def metrics(rundir, variables_, log):
     l0 = float(variables_["l0"])
+    D = float(variables_.get("d", D_DISKS))
     dt = float(variables_["dt"])
     m = {"l0": l0, "model": int(float(variables_.get("model", 3)))}
     # series.dat: step, A x y vx vy, B x y vx vy, sum |a_p|, sum |a_stab|, PPE iterations
@@ -86,7 +88,7 @@ def accept(m, quick):
     if m.get("drop_A") is None:
         return False
     if quick:   # both disks sink, the upper one faster (drafting)
-        return min(m["drop_A"], m["drop_B"]) > D and m["drop_A"] > m["drop_B"]
+        return min(m["drop_A"], m["drop_B"]) > D_DISKS and m["drop_A"] > m["drop_B"]
     return m.get("settled") == 1 and m.get("t_kiss") is not None
 
 
