@@ -119,6 +119,12 @@ add_test(NAME spheres_neutral_model2_lammps
 add_test(NAME spheres_neutral_model3_liggghts
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/spheres/check.py neutral liggghts 3)
 add_test(NAME spheres_sinking_lammps COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/spheres/check.py sinking lammps)
+# a disc across a periodic boundary: 2 ranks on LAMMPS, 1 on LIGGGHTS
+add_test(NAME spheres_periodic_np2_lammps
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/spheres/check.py periodic lammps 2)
+add_test(NAME spheres_periodic_liggghts
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/spheres/check.py periodic liggghts 1)
 list(APPEND MPSDEM_SPHERE_TESTS spheres_momentum_np2_lammps spheres_neutral_model2_lammps
-  spheres_neutral_model3_liggghts spheres_sinking_lammps)
+  spheres_neutral_model3_liggghts spheres_sinking_lammps spheres_periodic_np2_lammps
+  spheres_periodic_liggghts)
 set_tests_properties(${MPSDEM_SPHERE_TESTS} PROPERTIES ENVIRONMENT "${MPSDEM_ENV}" TIMEOUT 600)

@@ -13,6 +13,10 @@ mps/solid Models 2 and 3 (COUPLING.md, issue "Solids in the water, part 2").
                              sub-steps per MPS step
   check.py parity HOST       1 and 2 ranks agree to the solver tolerance over 100 steps
   check.py restart HOST      a run resumed from a restart file continues exactly
+  check.py periodic HOST NP  a disc across a periodic boundary (the water it
+                             overlaps there seen through periodic images, on
+                             NP ranks): the impulses cancel, and a disc of the
+                             water's density stays put
 """
 import math
 import os
@@ -43,7 +47,8 @@ SINKING = dict(model="3", rho_s="2650", nu="1e-3", depth="0.42", height="0.44", 
 
 def run(host, work, variables, infile="in.sphere", np=1, name="run"):
     """Runs the disc input in its own folder; returns the folder."""
-    return R.run_in_folder(host, HERE, ("in.sphere", "in.sphere_restart", "sphere.fixes", "restart.vars", "none.in"), os.path.join(work, name),
+    files = ("in.sphere", "in.sphere_restart", "in.periodic", "sphere.fixes", "restart.vars", "none.in")
+    return R.run_in_folder(host, HERE, files, os.path.join(work, name),
                            dict(HOST_VARS[host], **variables), infile,
                            dump_format="%d %.16g %.16g %.16g %.16g %.16g %.16g %.16g", np=np)
 
@@ -141,7 +146,20 @@ def restart(host, work):
     return moved > 0.0 and worst <= 1e-10
 
 
-TESTS = {"momentum": momentum, "neutral": neutral, "sinking": sinking, "parity": parity,
+def periodic(host, work, np=1):
+    # moving sideways along the boundary: the overlap is split across it all the time
+    rows = series(run(host, work, dict(rho_s="1000", vx0="0.05", t_end="0.3", out_every="5"),
+                      infile="in.periodic", np=np))
+    jscale = max(max(abs(r[9]), abs(r[10])) for r in rows)
+    exchange = max(max(abs(r[9] + r[11]), abs(r[10] + r[12])) for r in rows)
+    drift = max(abs(r[2] - rows[0][2]) for r in rows)
+    print(f"disc across the periodic boundary on {np} rank(s): |J_water + J_disc| {exchange:.3e} of "
+          f"{jscale:.3e} (limit 1e-12 of it); vertical drift over 0.3 s {drift / L0:.3f} l0 "
+          "(limit 0.5 l0)")
+    return jscale > 0.0 and exchange <= 1e-12 * jscale and drift < 0.5 * L0
+
+
+TESTS = {"momentum": momentum, "periodic": periodic, "neutral": neutral, "sinking": sinking, "parity": parity,
          "restart": restart}
 
 
@@ -150,7 +168,7 @@ def main():
     if len(args) < 2 or args[0] not in TESTS or args[1] not in HOST_VARS:
         sys.exit(__doc__)
     options = {}
-    if args[0] == "momentum" and len(args) > 2:
+    if args[0] in ("momentum", "periodic") and len(args) > 2:
         options = {"np": int(args[2])}
     if args[0] == "neutral" and len(args) > 2:
         options = {"model": args[2]}
