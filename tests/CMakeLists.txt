@@ -119,6 +119,11 @@ add_test(NAME spheres_neutral_model2_lammps
 add_test(NAME spheres_neutral_model3_liggghts
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/spheres/check.py neutral liggghts 3)
 add_test(NAME spheres_sinking_lammps COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/spheres/check.py sinking lammps)
+# the dkt on 1 and 2 ranks, both hosts
+foreach(host lammps liggghts)
+  add_test(NAME spheres_dkt_parity_${host} COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/spheres/check.py dkt ${host})
+  list(APPEND MPSDEM_SPHERE_TESTS spheres_dkt_parity_${host})
+endforeach()
 # a disc across a periodic boundary: 2 ranks on LAMMPS, 1 on LIGGGHTS
 add_test(NAME spheres_periodic_np2_lammps
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/spheres/check.py periodic lammps 2)

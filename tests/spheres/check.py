@@ -13,6 +13,9 @@ mps/solid Models 2 and 3 (COUPLING.md, issue "Solids in the water, part 2").
                              sub-steps per MPS step
   check.py parity HOST       1 and 2 ranks agree to the solver tolerance over 100 steps
   check.py restart HOST      a run resumed from a restart file continues exactly
+  check.py dkt HOST          the dkt's two disks (examples/dkt, d = 5 l0, contacts
+                             on) on 1 and 2 ranks agree to the solver tolerance
+                             over 100 MPS steps
   check.py periodic HOST NP  a disc across a periodic boundary (the water it
                              overlaps there seen through periodic images, on
                              NP ranks): the impulses cancel, and a disc of the
@@ -159,7 +162,33 @@ def periodic(host, work, np=1):
     return jscale > 0.0 and exchange <= 1e-12 * jscale and drift < 0.5 * L0
 
 
-TESTS = {"momentum": momentum, "periodic": periodic, "neutral": neutral, "sinking": sinking, "parity": parity,
+def dkt(host, work):
+    # the example itself, coarse, every MPS step written, an exact solve
+    source = os.path.join(R.ROOT, "examples", "dkt")
+    files = ("in.dkt", "pre.lammps", "pre.liggghts", "dem.lammps", "dem.liggghts")
+    l0, every = 0.004, 6
+    dt_mps = 0.2 * l0 / 1.7
+    variables = dict(potentials=os.path.join(R.ROOT, "potentials"), host=host, l0=l0, every=every,
+                     dt_mps=dt_mps, dt=dt_mps / every, t_end=100 * dt_mps, out_dt=dt_mps,
+                     extra="rtol 1e-10")
+    rows = {}
+    for np in (1, 2):
+        folder = R.run_in_folder(host, source, files, os.path.join(work, f"dkt{np}"), variables,
+                                 "in.dkt", np=np)
+        rows[np] = {r[0]: r for r in R.read_ave_time(os.path.join(folder, "series.dat"))}
+    steps = sorted(set(rows[1]) & set(rows[2]))
+    assert len(steps) >= 100, len(steps)
+    one, two = [rows[1][k] for k in steps], [rows[2][k] for k in steps]
+    # columns: step, A x y vx vy, B x y vx vy
+    vscale = max(abs(r[c]) for r in one for c in (3, 4, 7, 8))
+    dx = max(abs(a[c] - b[c]) for a, b in zip(one, two) for c in (1, 2, 5, 6)) / l0
+    dv = max(abs(a[c] - b[c]) for a, b in zip(one, two) for c in (3, 4, 7, 8)) / vscale
+    print(f"dkt, 1 vs 2 ranks over {len(steps)} MPS steps: disks' positions {dx:.2e} l0, velocities "
+          f"{dv:.2e} of the largest (limit 1e-6)")
+    return vscale > 0.0 and max(dx, dv) < 1e-6
+
+
+TESTS = {"momentum": momentum, "periodic": periodic, "dkt": dkt, "neutral": neutral, "sinking": sinking, "parity": parity,
          "restart": restart}
 
 
