@@ -36,3 +36,18 @@ def parity(one, two, l0):
     print(f"1 vs 2 ranks over {len(steps)} samples: position {dx:.2e} l0, velocity {dv:.2e}, "
           f"force {df:.2e} (relative to their largest values; limit 1e-6)")
     return vscale > 0.0 and max(dx, dv, df) < 1e-6
+
+
+def main(tests, hosts, usage, options=lambda args: {}):
+    """check.py TEST HOST [more]: runs tests[TEST] on HOST in a scratch folder
+    with the keyword arguments options(args) gives, prints PASS or FAIL and
+    returns the exit code."""
+    import sys
+    import tempfile
+    args = sys.argv[1:]
+    if len(args) < 2 or args[0] not in tests or args[1] not in hosts:
+        sys.exit(usage)
+    with tempfile.TemporaryDirectory() as work:
+        ok = tests[args[0]](args[1], work, **options(args))
+    print("PASS" if ok else "FAIL")
+    return 0 if ok else 1

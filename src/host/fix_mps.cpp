@@ -432,7 +432,7 @@ double FixMPS::density_of(int i) const
   if (atom->mask[i] & groupbit)
     for (const FixMPSSolid *s : solids_)
       if (s->model() == 3) {
-        const double mixed = s->mixture_density(i, -1.0);
+        const double mixed = s->mixture_density(i);
         if (mixed > 0.0) return mixed;
       }
   if (!rho_of_type_.empty()) return rho_of_type_[atom->type[i]];

@@ -64,8 +64,9 @@ class FixMPSSolid : public Fix {
   void before_projection();
   // after it: the pressure force on the displaced volume
   void after_projection(double dt_mps);
-  // Model 3's mixture density of local or ghost atom i during the projection
-  double mixture_density(int i, double base) const;
+  // Model 3's mixture density of local or ghost atom i during the projection,
+  // negative when the atom is no mixture particle
+  double mixture_density(int i) const;
 
  private:
   void parse_arguments(int narg, char **arg);
@@ -76,7 +77,6 @@ class FixMPSSolid : public Fix {
   void check_overlap();
   void check_dem_step();
   void record_window_start();
-  void apply_forces();
   void update_bodies();
   // Models 2 and 3
   struct Sphere {
@@ -90,7 +90,7 @@ class FixMPSSolid : public Fix {
   };
   void check_spheres();
   void gather_spheres();
-  void find_overlaps(bool with_ghosts);
+  void find_overlaps();
 
   FixMPS *fluid_ = nullptr;
   std::string fluid_id_;

@@ -27,6 +27,15 @@ namespace {
 enum { F_TOTAL = 0, F_PRESSURE = 3, F_EXCHANGE = 6, T_TOTAL = 9 };
 enum { D_WATER = 0, D_SPHERES = 3, D_STAB_PRESSURE = 6, D_STAB_ARTIFICIAL = 7 };
 constexpr int SPHERE_VALUES = 11;   // x, v, omega, radius, mass
+
+// eq. 3.2.37 for a water particle whose cell the spheres occupy by eps in
+// all, with solid_sum the occupation-weighted sum of their quantity; spheres
+// in contact may occupy more than the whole cell, then they share it
+double mixture(double eps, double solid_sum, double water)
+{
+  const double share = eps > 1.0 ? 1.0 / eps : 1.0;
+  return (1.0 - eps * share) * water + share * solid_sum;
+}
 }  // namespace
 
 // the spheres' state, on every rank, by body row
@@ -63,15 +72,15 @@ void FixMPSSolid::gather_spheres()
   }
 }
 
-// the water cells each sphere overlaps, over local (and ghost) fluid atoms;
+// the water cells each sphere overlaps, over local and ghost fluid atoms;
 // the spheres are binned on a grid of cells at least twice the largest reach
 // wide, so that a water particle looks in its own cell and the adjacent ones
-void FixMPSSolid::find_overlaps(bool with_ghosts)
+void FixMPSSolid::find_overlaps()
 {
   overlaps_.clear();
   const int dim = domain->dimension;
   const double l0 = fluid_->l0();
-  const int n = with_ghosts ? atom->nlocal + atom->nghost : atom->nlocal;
+  const int n = atom->nlocal + atom->nghost;
   const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
   const double prd[3] = {domain->xprd, domain->yprd, domain->zprd};
   double reach_max = 0.0;
@@ -146,7 +155,7 @@ void FixMPSSolid::exchange_momentum(double dt_mps, std::vector<double> &viscosit
   const double m_water = rho_l * std::pow(l0, dim) * slab_depth();
   mixture_valid_ = false;   // the atoms' indices may change from here on
   gather_spheres();
-  find_overlaps(true);
+  find_overlaps();
 
   // the exchange sums over owned water, then over ranks
   std::vector<mps::SphereExchange> ex(n);
@@ -186,7 +195,7 @@ void FixMPSSolid::exchange_momentum(double dt_mps, std::vector<double> &viscosit
   double impulse[3] = {0.0, 0.0, 0.0};
   for (size_t k = 0; k < overlaps_.size();) {
     const int i = overlaps_[k].atom;
-    double du[3] = {0.0, 0.0, 0.0}, eps = 0.0, rho_s = 0.0, mu = 0.0;
+    double du[3] = {0.0, 0.0, 0.0}, eps = 0.0, rho_s = 0.0;
     for (; k < overlaps_.size() && overlaps_[k].atom == i; ++k) {
       const Overlap &o = overlaps_[k];
       double target[3];
@@ -194,16 +203,12 @@ void FixMPSSolid::exchange_momentum(double dt_mps, std::vector<double> &viscosit
       for (int c = 0; c < dim; ++c) du[c] += o.eps * (target[c] - atom->v[i][c]);
       eps += o.eps;
       rho_s += o.eps * spheres_[o.sphere].rho;
-      mu += o.eps * mu_s;
     }
     for (int c = 0; c < dim; ++c) atom->v[i][c] += du[c];
     if (i >= atom->nlocal) continue;
     for (int c = 0; c < dim; ++c) impulse[c] += m_water * du[c];
-    if (model3) {   // eq. 3.2.37 for the density and the dynamic viscosity
-      const double share = eps > 1.0 ? 1.0 / eps : 1.0;
-      const double rho_bar = (1.0 - eps * share) * rho_l + share * rho_s;
-      viscosity[i] = ((1.0 - eps * share) * mu_l + share * mu) / rho_bar;
-    }
+    if (model3)   // the mixture's dynamic viscosity over its density
+      viscosity[i] = mixture(eps, eps * mu_s, mu_l) / mixture(eps, rho_s, rho_l);
   }
   MPI_Allreduce(impulse, &diagnostics_[D_WATER], 3, MPI_DOUBLE, MPI_SUM, world);
 
@@ -225,7 +230,7 @@ void FixMPSSolid::before_projection()
 {
   const double t0 = MPI_Wtime();
   gather_spheres();
-  find_overlaps(true);
+  find_overlaps();
   ustar_.clear();
   for (const Overlap &o : overlaps_)
     if (o.atom < atom->nlocal)
@@ -240,21 +245,17 @@ void FixMPSSolid::before_projection()
       eps[o.atom] += o.eps;
       rho_s[o.atom] += o.eps * spheres_[o.sphere].rho;
     }
-    for (int i = 0; i < nall; ++i) {
-      if (eps[i] <= 0.0) continue;
-      const double share = eps[i] > 1.0 ? 1.0 / eps[i] : 1.0;   // spheres in contact
-      rho_mix_[i] = (1.0 - eps[i] * share) * rho_l + share * rho_s[i];   // eq. 3.2.37
-    }
+    for (int i = 0; i < nall; ++i)
+      if (eps[i] > 0.0) rho_mix_[i] = mixture(eps[i], rho_s[i], rho_l);
     mixture_valid_ = true;
   }
   fluid_->add_coupling_time(MPI_Wtime() - t0);
 }
 
-double FixMPSSolid::mixture_density(int i, double base) const
+double FixMPSSolid::mixture_density(int i) const
 {
-  if (!mixture_valid_ || i < 0 || i >= static_cast<int>(rho_mix_.size()) || rho_mix_[i] < 0.0)
-    return base;
-  return rho_mix_[i];
+  if (!mixture_valid_ || i < 0 || i >= static_cast<int>(rho_mix_.size())) return -1.0;
+  return rho_mix_[i];   // -1 where no sphere overlaps the atom
 }
 
 // F_h = sum_j eps_hj m_j a_j over the displaced volume, a_j the acceleration

@@ -25,7 +25,6 @@ import math
 import os
 import shutil
 import sys
-import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "tools"))
@@ -196,20 +195,14 @@ TESTS = {"momentum": momentum, "neutral": neutral, "sinking": sinking, "parity":
          "dump": dump}
 
 
-def main():
-    args = sys.argv[1:]
-    if len(args) < 2 or args[0] not in TESTS or args[1] not in HOST_VARS:
-        sys.exit(__doc__)
-    options = {}
-    if args[0] == "neutral" and len(args) > 2:   # neutral HOST SCHEME KERNEL [blob]
+def options(args):
+    """neutral HOST SCHEME KERNEL [blob]"""
+    if args[0] == "neutral" and len(args) > 2:
         kernel = args[3] if len(args) > 3 else "traditional"
-        options = {"fluid": {"scheme": args[2], "extra": "" if kernel == "traditional" else
-                             f"kernel {kernel}"}, "blob": "blob" in args[4:]}
-    with tempfile.TemporaryDirectory() as work:
-        ok = TESTS[args[0]](args[1], work, **options)
-    print("PASS" if ok else "FAIL")
-    return 0 if ok else 1
+        return {"fluid": {"scheme": args[2], "extra": "" if kernel == "traditional" else
+                          f"kernel {kernel}"}, "blob": "blob" in args[4:]}
+    return {}
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(J.main(TESTS, HOST_VARS, __doc__, options))

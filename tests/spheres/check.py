@@ -25,7 +25,6 @@ import math
 import os
 import shutil
 import sys
-import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "tools"))
@@ -188,24 +187,18 @@ def dkt(host, work):
     return vscale > 0.0 and max(dx, dv) < 1e-6
 
 
-TESTS = {"momentum": momentum, "periodic": periodic, "dkt": dkt, "neutral": neutral, "sinking": sinking, "parity": parity,
-         "restart": restart}
+TESTS = {"momentum": momentum, "periodic": periodic, "dkt": dkt, "neutral": neutral,
+         "sinking": sinking, "parity": parity, "restart": restart}
 
 
-def main():
-    args = sys.argv[1:]
-    if len(args) < 2 or args[0] not in TESTS or args[1] not in HOST_VARS:
-        sys.exit(__doc__)
-    options = {}
+def options(args):
+    """momentum and periodic HOST NP, neutral HOST MODEL"""
     if args[0] in ("momentum", "periodic") and len(args) > 2:
-        options = {"np": int(args[2])}
+        return {"np": int(args[2])}
     if args[0] == "neutral" and len(args) > 2:
-        options = {"model": args[2]}
-    with tempfile.TemporaryDirectory() as work:
-        ok = TESTS[args[0]](args[1], work, **options)
-    print("PASS" if ok else "FAIL")
-    return 0 if ok else 1
+        return {"model": args[2]}
+    return {}
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(J.main(TESTS, HOST_VARS, __doc__, options))

@@ -1,6 +1,6 @@
 """sphere_settling: one disk (d = 2 cm, rho_s = 2650) settling in a liquid of
 nu = 5e-4 m^2/s, DEM-MPS Models 1-4 (--set model=1|2|3|4), at d / l0 = 5,
-10 or 20 (--set d_over_l0=N; give dt=0.2 d / N with it).
+10 or 20 (--set d_over_l0=N; the time step follows it).
 examples/sphere_settling/README.md.
 
 Metrics:
@@ -31,7 +31,8 @@ WINDOW = (0.35, 0.6)
 def variables(quick):
     # the quick variant: d = 5 l0 and the first 0.4 s
     d_over_l0 = 5 if quick else 10
-    return {"d_over_l0": d_over_l0, "t_end": 0.4 if quick else 0.6, "dt": 0.2 * D / d_over_l0,
+    # the time step is the input's, 0.2 l0 / (1 m/s), so that it follows a --set d_over_l0
+    return {"d_over_l0": d_over_l0, "t_end": 0.4 if quick else 0.6,
             "default_scheme": "MPS-HS-HL-ECS-GC-DS"}
 
 
