@@ -53,6 +53,11 @@ class PressureSolver {
   // (unless -mps_ksp_type says otherwise)
   void set_symmetric(bool symmetric);
 
+  // the next solve sets the preconditioner up afresh, as a solve after a
+  // restart must (a restart file cannot hold the AMG hierarchy), so a run
+  // that writes a restart and the run resumed from it solve alike
+  void reset_preconditioner() { solves_since_setup_ = 0; }
+
   std::string ksp_type() const;
   std::string pc_type() const;
 
