@@ -36,6 +36,9 @@ foreach(host lammps liggghts)
   add_test(NAME state_restart_${host} COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/state/check.py restart ${host})
   add_test(NAME state_restart_ecs_${host}
            COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/state/check.py restart_ecs ${host})
+  add_test(NAME state_restart_pc_${host}
+           COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/state/check.py restart_pc ${host})
+  set_tests_properties(state_restart_pc_${host} PROPERTIES ENVIRONMENT "${MPSDEM_ENV}" TIMEOUT 900)
 endforeach()
 
 # regression: the quick variants against the tolerances in tools/validate

@@ -763,6 +763,10 @@ void FixMPS::unpack_restart(int nlocal, int nth)
 
 void FixMPS::write_restart(FILE *fp)
 {
+  // the resumed run starts with a fresh preconditioner (a file cannot hold
+  // the AMG hierarchy, nor its age): the writing run starts afresh too, so
+  // both continue alike.  Every rank gets here.
+  projection_->solver().reset_preconditioner();
   if (comm->me != 0) return;
   const double values[1] = {dt_mps_};
   const int size = sizeof(values);

@@ -7,6 +7,9 @@ survives write_restart / read_restart.
   check.py restart_ecs HOST a run continued 10 steps after write_restart and
                             one resumed from the file agree: the ECS state
                             (number density and its rate at level k) came back
+  check.py restart_pc HOST  the same with the restart written off the pc_reuse
+                            cycle (step 15 of 10) and the default AMG: the
+                            writing run sets its preconditioner up afresh too
 """
 import os
 import subprocess
@@ -62,8 +65,8 @@ def migrate(host, work):
 
 
 def restart(host, work):
-    launch(host, 1, "in.restart1", work, 4)
-    launch(host, 1, "in.restart2", work, 4)
+    launch(host, 1, "in.restart1", work, 5)
+    launch(host, 1, "in.restart2", work, 5)
     before = dumps(os.path.join(work, "before.dump"))
     after = dumps(os.path.join(work, "after.dump"))
     b, a = before[max(before)], after[max(after)]
@@ -79,8 +82,8 @@ def restart(host, work):
 
 def restart_ecs(host, work):
     variables = (("extra", "scheme MPS-HS-ECS"), ("more", "10"))
-    launch(host, 1, "in.restart1", work, 4, variables)
-    launch(host, 1, "in.restart2", work, 4, variables)
+    launch(host, 1, "in.restart1", work, 5, variables)
+    launch(host, 1, "in.restart2", work, 5, variables)
     before = dumps(os.path.join(work, "before.dump"))
     after = dumps(os.path.join(work, "after.dump"))
     step = max(before)
@@ -95,7 +98,7 @@ def restart_ecs(host, work):
     if not diff <= 1e-8:
         sys.exit("FAIL: the resumed run differs: ECS state not restored")
     # a time step other than the restart file's is named in a warning
-    launch(host, 1, "in.restart2", work, 4, (("dt", "1e-4"),))
+    launch(host, 1, "in.restart2", work, 5, (("dt", "1e-4"),))
     with open(os.path.join(work, "log.in.restart2")) as f:
         warned = "differs from the 0.0005 of the restart file" in f.read()
     print(f"{host}: changed time step after read_restart {'warned' if warned else 'NOT warned'}")
@@ -103,12 +106,37 @@ def restart_ecs(host, work):
         sys.exit("FAIL: no warning for a time step that differs from the restart file")
 
 
+def restart_pc(host, work):
+    # 15 steps: the preconditioner was set up at solves 1 and 11 and would be
+    # reused for 5 more solves after the restart, which the resumed run cannot
+    variables = (("first", "15"), ("more", "10"), ("pc", "gamg"), ("rtol", "1e-6"))
+    launch(host, 1, "in.restart1", work, 5, variables)
+    launch(host, 1, "in.restart2", work, 5, variables)
+    before = dumps(os.path.join(work, "before.dump"))
+    after = dumps(os.path.join(work, "after.dump"))
+    step = max(before)
+    assert step == max(after) == 25, f"last steps {max(before)}, {max(after)}"
+    b, a = before[step], after[step]
+    dx = max(abs(b[i][k] - a[i][k]) for i in b for k in ("x", "y"))
+    scale = max(abs(b[i]["f_water[1]"]) for i in b)
+    dp = max(abs(b[i]["f_water[1]"] - a[i]["f_water[1]"]) for i in b) / scale
+    # without the preconditioner reset at write_restart (checked by hand):
+    # positions differ by 9.7e-11 m, pressures by 4.2e-6 (both hosts)
+    print(f"{host}: restart at step 15 (pc_reuse 10), continued vs resumed after 10 steps: max "
+          f"position difference {dx:.2e} m, max relative pressure difference {dp:.2e} "
+          f"(tolerance 1e-14)")
+    if not (dx <= 1e-14 and dp <= 1e-14):
+        sys.exit("FAIL: the resumed run differs from the continued one: the writing run kept "
+                 "a preconditioner the resumed run could not have")
+
+
 def main():
     mode, host = sys.argv[1], sys.argv[2]
     with tempfile.TemporaryDirectory() as work:
         subprocess.run(["/usr/bin/python3", os.path.join(HERE, "..", "parity", "make_data.py"),
                         "channel", os.path.join(work, "parity.data")], check=True)
-        {"migrate": migrate, "restart": restart, "restart_ecs": restart_ecs}[mode](host, work)
+        {"migrate": migrate, "restart": restart, "restart_ecs": restart_ecs,
+         "restart_pc": restart_pc}[mode](host, work)
     print("1 passed, 0 failed")
 
 
