@@ -451,8 +451,15 @@ void FixMPS::update_gravity()
 {
   if (gravity_ivar_[0] < 0 && gravity_ivar_[1] < 0 && gravity_ivar_[2] < 0) return;
   double g[3];
-  for (int d = 0; d < 3; ++d)
+  for (int d = 0; d < 3; ++d) {
     g[d] = gravity_ivar_[d] < 0 ? cfg_.gravity[d] : input->variable->compute_equal(gravity_ivar_[d]);
+    // equal-style: the same value on every rank, so all stop together
+    if (!std::isfinite(g[d]))
+      mpsdem::fail_all(error, FLERR, format("fix mps: gravity variable '%s' (component %c) evaluates "
+                               "to %g at step %ld; fix its formula (a division by zero or an "
+                               "overflow?)", gravity_var_[d].c_str(), "xyz"[d], g[d],
+                               (long) update->ntimestep));
+  }
   projection_->set_gravity(g);
 }
 

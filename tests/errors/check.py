@@ -139,6 +139,11 @@ CASES = [
          extra="gravity 0 v_gy 0", hosts=("lammps", "liggghts")),
     case("atom-style gravity variable", "gravity variable 'ga' must be equal-style",
          pre="variable ga atom -9.81", extra="gravity 0 v_ga 0"),
+    case("infinite gravity variable", "gravity variable 'gy' (component y) evaluates to inf",
+         pre="variable gy equal 9.81*1e308*1e308", extra="gravity 0 v_gy 0", hosts=("lammps", "liggghts")),
+    case("nan gravity variable", "gravity variable 'gx' (component x) evaluates to",
+         pre="variable gx equal 1e308*1e308-1e308*1e308", extra="gravity v_gx -9.81 0",
+         hosts=("lammps", "liggghts")),
     case("bad switch value", "keyword 'gc' takes yes or no", extra="gc maybe"),
 ]
 
