@@ -305,6 +305,10 @@ int FixMPS::setmask()
 
 void FixMPS::init()
 {
+  // the cell list and the ghost reach assume orthogonal boxes
+  if (domain->triclinic)
+    error->all(FLERR, "fix mps: the box is triclinic, fix mps needs an orthogonal box; create it "
+                      "from a block region, or give 'change_box all ortho' before the run");
   if (group->count(igroup) == 0)
     mpsdem::fail_all(error, FLERR, format("fix mps: fluid group '%s' is empty; create the fluid atoms "
                              "before the run", group->names[igroup]));

@@ -144,6 +144,8 @@ CASES = [
     case("nan gravity variable", "gravity variable 'gx' (component x) evaluates to",
          pre="variable gx equal 1e308*1e308-1e308*1e308", extra="gravity v_gx -9.81 0",
          hosts=("lammps", "liggghts")),
+    case("triclinic box", "the box is triclinic, fix mps needs an orthogonal box",
+         pre="change_box all triclinic", hosts=("lammps", "liggghts")),
     case("bad switch value", "keyword 'gc' takes yes or no", extra="gc maybe"),
 ]
 
