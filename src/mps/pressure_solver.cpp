@@ -15,6 +15,7 @@ struct PressureSolver::Impl {
   Vec b = nullptr, x = nullptr;
   int rows = -1;
   std::vector<PetscInt> columns;
+  std::vector<PetscReal> history;   // residual norms of the current solve
 };
 
 static void check(PetscErrorCode ierr, const char *what)
@@ -50,6 +51,33 @@ void PressureSolver::create_ksp()
   check(KSPSetNormType(impl_->ksp, KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
   check(KSPSetInitialGuessNonzero(impl_->ksp, PETSC_TRUE), "KSPSetInitialGuessNonzero");
   check(KSPSetFromOptions(impl_->ksp), "KSPSetFromOptions");
+  // the residual history goes into the message of a failed solve
+  PetscInt max_it = max_iterations_;
+  KSPGetTolerances(impl_->ksp, nullptr, nullptr, nullptr, &max_it);
+  impl_->history.assign(static_cast<size_t>(max_it) + 1, 0.0);
+  check(KSPSetResidualHistory(impl_->ksp, impl_->history.data(), max_it + 1, PETSC_TRUE),
+        "KSPSetResidualHistory");
+}
+
+// Whether some row pins the pressure level: a Dirichlet row (free surface)
+// or a row whose diagonal exceeds the sum of its off-diagonal couplings (a
+// P = 0 wall or an SPP next to it).  Without one every row sums to zero and
+// the constant vector is the null space of A (doc/theory.md, "flows without
+// a free surface").
+bool PressureSolver::anchored(const SparseRows &rows) const
+{
+  int local = 0;
+  for (int i = 0; i < rows.rows() && !local; ++i) {
+    double sum = 0.0, largest = 0.0;
+    for (int k = rows.start[i]; k < rows.start[i + 1]; ++k) {
+      sum += rows.value[k];
+      largest = std::max(largest, std::fabs(rows.value[k]));
+    }
+    local = std::fabs(sum) > 1e-9 * largest;
+  }
+  int global = 0;
+  MPI_Allreduce(&local, &global, 1, MPI_INT, MPI_MAX, comm_);
+  return global != 0;
 }
 
 PressureSolver::~PressureSolver()
@@ -105,6 +133,27 @@ SolveReport PressureSolver::solve(const SparseRows &rows, std::vector<double> &p
   }
   check(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
   check(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+  // a pure-Neumann PPE (doc/theory.md, "flows without a free surface").
+  // Symmetric A: solve on its range; the Krylov method works orthogonal to
+  // the constants and the right-hand side loses its mean, its component
+  // outside the range.  Nonsymmetric A (density forms, dummies that borrow
+  // their walls' pressures): its left null vector is not the constant, so
+  // the mean is removed and one pressure is pinned instead.
+  const bool singular = !anchored(rows);
+  MatNullSpace constants = nullptr;
+  if (singular) {
+    check(MatNullSpaceCreate(comm_, PETSC_TRUE, 0, nullptr, &constants), "MatNullSpaceCreate");
+    if (symmetric_) {
+      check(MatSetNullSpace(A, constants), "MatSetNullSpace");
+      check(MatSetTransposeNullSpace(A, constants), "MatSetTransposeNullSpace");
+    }
+  }
+  const bool owns_row_0 = lo == 0 && n > 0;
+  PetscScalar a00 = 0.0;
+  if (singular && owns_row_0) {
+    const PetscInt zero = 0;
+    check(MatGetValues(A, 1, &zero, 1, &zero, &a00), "MatGetValues");
+  }
 
   // a new local size on any rank (atoms migrated) needs a fresh KSP setup
   int changed = n != impl_->rows, any_changed = 0;
@@ -127,6 +176,17 @@ SolveReport PressureSolver::solve(const SparseRows &rows, std::vector<double> &p
   check(VecRestoreArray(impl_->b, &bp), "VecRestoreArray");
   check(VecRestoreArray(impl_->x, &xp), "VecRestoreArray");
 
+  if (singular) {
+    // done here, not left to KSPSolve: it projects the right-hand side with
+    // the null space of the preconditioning matrix, which has none
+    check(MatNullSpaceRemove(constants, impl_->b), "MatNullSpaceRemove");
+    check(MatNullSpaceDestroy(&constants), "MatNullSpaceDestroy");
+    if (!symmetric_) {
+      // row 0 keeps the pressure of its initial guess (the last step's)
+      const PetscInt zero = 0;
+      check(MatZeroRows(A, owns_row_0 ? 1 : 0, &zero, a00, impl_->x, impl_->b), "MatZeroRows");
+    }
+  }
   const double t_assembled = MPI_Wtime();
   // keep the preconditioner (AMG hierarchy) of an earlier matrix while it
   // still works: HOSTS.md measured this halves the cost at +1 iteration
@@ -135,7 +195,22 @@ SolveReport PressureSolver::solve(const SparseRows &rows, std::vector<double> &p
   check(KSPSetReusePreconditioner(impl_->ksp, rebuild ? PETSC_FALSE : PETSC_TRUE),
         "KSPSetReusePreconditioner");
   if (rebuild) solves_since_setup_ = 0;
-  check(KSPSetOperators(impl_->ksp, A, A), "KSPSetOperators");
+  if (singular && symmetric_) {
+    // the preconditioner of a singular A would factor a singular coarse
+    // matrix, and round-off there makes it indefinite (DIVERGED_INDEFINITE_PC
+    // within tens of steps).  It is built from A with one row pinned
+    // instead: A + a_00 e_0 e_0^T is positive definite, and CG still solves
+    // A p = b on the range.
+    Mat pinned;
+    check(MatDuplicate(A, MAT_COPY_VALUES, &pinned), "MatDuplicate");
+    if (owns_row_0) check(MatSetValue(pinned, 0, 0, a00, ADD_VALUES), "MatSetValue");
+    check(MatAssemblyBegin(pinned, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+    check(MatAssemblyEnd(pinned, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+    check(KSPSetOperators(impl_->ksp, A, pinned), "KSPSetOperators");
+    check(MatDestroy(&pinned), "MatDestroy");   // the KSP holds its reference
+  } else {
+    check(KSPSetOperators(impl_->ksp, A, A), "KSPSetOperators");
+  }
   check(KSPSolve(impl_->ksp, impl_->b, impl_->x), "KSPSolve");
 
   SolveReport report;
@@ -155,32 +230,101 @@ SolveReport PressureSolver::solve(const SparseRows &rows, std::vector<double> &p
   if (solves_since_setup_ == 0) iterations_after_setup_ = report.iterations;
   last_iterations_ = report.iterations;
   ++solves_since_setup_;
-  if (reason < 0) {
-    // diagnostics for the error message: a nonsymmetric matrix means
-    // inconsistent neighbour lists across ranks; a tiny diagonal, a
-    // particle with no coupling
-    PetscBool symmetric = PETSC_FALSE;
-    MatIsSymmetric(A, 1e-10, &symmetric);
-    Vec d;
-    MatCreateVecs(A, &d, nullptr);
-    MatGetDiagonal(A, d);
-    PetscReal dmin = 0.0, dmax = 0.0;
-    VecMin(d, nullptr, &dmin);
-    VecMax(d, nullptr, &dmax);
-    VecDestroy(&d);
-    PetscInt global_rows = 0;
-    MatGetSize(A, &global_rows, nullptr);
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "matrix: %ld rows, %s, diagonal in [%.3e, %.3e]",
-                  (long) global_rows, symmetric ? "symmetric" : "NOT symmetric", dmin, dmax);
-    report.diagnostics = buf;
-  }
+  report.singular = singular_ = singular;
+  if (reason < 0) report.diagnostics = explain_failure(reason, report.iterations);
 
   const PetscScalar *sol;
   check(VecGetArrayRead(impl_->x, &sol), "VecGetArrayRead");
   for (int i = 0; i < n; ++i) p[i] = sol[i];
   check(VecRestoreArrayRead(impl_->x, &sol), "VecRestoreArrayRead");
   return report;
+}
+
+// The message of a failed solve: what the converged reason means, the
+// residual history, the matrix, and the advice that follows from the reason.
+std::string PressureSolver::explain_failure(int reason, int iterations) const
+{
+  const PetscReal *history = nullptr;
+  PetscInt entries = 0;
+  KSPGetResidualHistory(impl_->ksp, &history, &entries);
+  const double r0 = entries > 0 && history[0] > 0.0 ? history[0] : 1.0;
+  // a residual whose lowest value in the second half of the history is not
+  // well below the lowest of the first half has stagnated
+  int lowest = 0, lowest_first = 0, lowest_late = static_cast<int>(entries / 2);
+  for (int k = 0; k < entries; ++k) {
+    if (history[k] < history[lowest]) lowest = k;
+    if (k < entries / 2 && history[k] < history[lowest_first]) lowest_first = k;
+    if (k >= entries / 2 && history[k] < history[lowest_late]) lowest_late = k;
+  }
+  const bool stagnated = entries > 10 && history[lowest_late] > 0.5 * history[lowest_first];
+  char buf[1024];
+  std::string text;
+  if (entries > 0) {
+    std::snprintf(buf, sizeof buf, "residual/initial %.2e at iteration %d, lowest %.2e at %d, "
+                  "%.2e at the end", history[entries / 2] / r0, static_cast<int>(entries / 2),
+                  history[lowest] / r0, lowest, history[entries - 1] / r0);
+    text = buf;
+  }
+
+  PetscBool symmetric = PETSC_FALSE;
+  PetscReal largest = 0.0;
+  MatNorm(impl_->A, NORM_MAX, &largest);
+  MatIsSymmetric(impl_->A, 1e-12 * largest, &symmetric);   // relative to the entries
+  Vec d;
+  MatCreateVecs(impl_->A, &d, nullptr);
+  MatGetDiagonal(impl_->A, d);
+  PetscReal dmin = 0.0, dmax = 0.0;
+  VecMin(d, nullptr, &dmin);
+  VecMax(d, nullptr, &dmax);
+  VecDestroy(&d);
+  PetscInt global_rows = 0;
+  MatGetSize(impl_->A, &global_rows, nullptr);
+  std::snprintf(buf, sizeof buf, "; matrix: %ld rows, %s, diagonal in [%.3e, %.3e]%s",
+                (long) global_rows, symmetric ? "symmetric" : "not symmetric", dmin, dmax,
+                !singular_ ? "" : symmetric_ ? ", no free surface (constant null space removed)"
+                                         : ", no free surface (mean removed, row 0 pinned)");
+  text += buf;
+
+  std::string advice;
+  switch (reason) {
+    case KSP_DIVERGED_ITS:
+      if (stagnated)
+        advice = "the residual stopped falling: the preconditioner does not suit this matrix "
+                 "(try -mps_pc_type hypre, or -mps_ksp_type gmres), or particles are much closer "
+                 "than l0 (see the Courant number; then reduce the timestep)";
+      else
+        advice = "the residual was still falling at the iteration limit " +
+                 std::to_string(iterations) +
+                 ": raise the limit (fix mps keyword max_iter, or -mps_ksp_max_it)";
+      break;
+    case KSP_DIVERGED_DTOL:
+      advice = "the residual grew: the flow is diverging; reduce the timestep (fix mps cfl)";
+      break;
+    case KSP_DIVERGED_BREAKDOWN:
+    case KSP_DIVERGED_BREAKDOWN_BICG:
+      advice = "the Krylov method broke down; try -mps_ksp_type gmres";
+      break;
+    case KSP_DIVERGED_NONSYMMETRIC:
+      advice = "CG was given a nonsymmetric matrix; use -mps_ksp_type bcgs or gmres";
+      break;
+    case KSP_DIVERGED_INDEFINITE_PC:
+      advice = "the preconditioner is not positive definite; try -mps_pc_type hypre or jacobi";
+      break;
+    case KSP_DIVERGED_INDEFINITE_MAT:
+      advice = "the matrix is not positive definite (a zero or negative diagonal: a particle with "
+               "no neighbours, or a density contrast); use -mps_ksp_type bcgs or gmres";
+      break;
+    case KSP_DIVERGED_NANORINF:
+      advice = "the matrix or the right-hand side holds a NaN or Inf: particle positions or "
+               "velocities had already diverged; reduce the timestep";
+      break;
+    case KSP_DIVERGED_PC_FAILED:
+      advice = "the preconditioner set-up failed (a zero pivot); try -mps_pc_type hypre or jacobi";
+      break;
+    default:
+      advice = "rerun with -mps_ksp_monitor -mps_ksp_view to see the solver";
+  }
+  return text + "; " + advice;
 }
 
 std::string PressureSolver::ksp_type() const

@@ -28,7 +28,12 @@ struct SolveReport {
   double residual = 0.0;   // final residual norm / norm of the right-hand side
   int reason = 0;          // PETSc KSPConvergedReason
   std::string reason_name;
-  std::string diagnostics;   // filled when the solve failed
+  std::string diagnostics;   // filled when the solve failed: reason, residual history, advice
+  // no row anchors the pressure (no free surface, no P = 0 wall, no SPP):
+  // the pure-Neumann PPE, solved on the range of A (doc/theory.md,
+  // "flows without a free surface"); the pressure is then defined up to a
+  // constant
+  bool singular = false;
   double assembly_seconds = 0.0;   // building the PETSc matrix and vectors
   double solve_seconds = 0.0;      // preconditioner setup and iterations
   bool converged() const { return reason > 0; }
@@ -63,6 +68,8 @@ class PressureSolver {
 
  private:
   void create_ksp();
+  bool anchored(const SparseRows &rows) const;
+  std::string explain_failure(int reason, int iterations) const;
 
   MPI_Comm comm_;
   double rtol_;
@@ -72,6 +79,7 @@ class PressureSolver {
   int iterations_after_setup_ = 0;
   int last_iterations_ = 0;
   bool symmetric_ = true;
+  bool singular_ = false;   // the null space the current matrix carries
   struct Impl;
   Impl *impl_;
 };

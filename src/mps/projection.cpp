@@ -542,6 +542,22 @@ void Projection::measure_state(ParticleView &p)
   }
 }
 
+// The gauge of a pure-Neumann PPE: shifts the solution so that the mean
+// pressure of the fluid rows is zero, the same on any rank count.
+void Projection::remove_mean_pressure(const ParticleView &p)
+{
+  double local[2] = {0.0, 0.0}, global[2];
+  for (int i = 0; i < p.nlocal; ++i)
+    if (row_of_[i] >= 0 && p.kind[i] == KIND_FLUID) {
+      local[0] += solution_[row_of_[i]];
+      local[1] += 1.0;
+    }
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world_);
+  if (global[1] == 0.0) return;
+  const double mean = global[0] / global[1];
+  for (double &value : solution_) value -= mean;
+}
+
 StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, double dt)
 {
   const int nlocal = p.nlocal, nall = p.nall;
@@ -633,20 +649,24 @@ StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, dou
   times_.iterations += report.solve.iterations;
   if (!report.solve.converged()) {
     restore_solids(p);
-    char msg[512];
+    char msg[2048];
     std::snprintf(msg, sizeof msg,
                   "pressure Poisson equation did not converge: %s after %d iterations "
-                  "(relative residual %.3e; %s); reduce the timestep, check the particle "
-                  "setup, or pass e.g. -mps_ksp_max_it / -mps_pc_type options",
+                  "(relative residual %.3e); %s",
                   report.solve.reason_name.c_str(), report.solve.iterations,
                   report.solve.residual, report.solve.diagnostics.c_str());
     throw Error(msg, true);
   }
+  // without a free surface the pressure is defined up to a constant: the
+  // fluid's mean pressure is zero (doc/theory.md), and no pressure is
+  // negative relative to a surface, so none is clipped
+  const bool singular = report.solve.singular;
+  if (singular) remove_mean_pressure(p);
   for (int i = 0; i < nlocal; ++i) {
     if (p.kind[i] == KIND_NONE) continue;
     const int row = row_of_[i];
     p.pressure[i] = row >= 0 ? solution_[row] : 0.0;
-    if (p.pressure[i] < 0.0 && clip_negative(p, i)) p.pressure[i] = 0.0;
+    if (!singular && p.pressure[i] < 0.0 && clip_negative(p, i)) p.pressure[i] = 0.0;
     if (!std::isfinite(p.pressure[i]))
       throw Error("pressure is NaN or infinite after the PPE solve: the flow has "
                   "diverged; reduce the timestep");

@@ -206,6 +206,7 @@ class Projection {
   void solid_viscosity(ParticleView &p, Exchange &exchange);
   void gradient_stats(const GradientInput &in, int i, const double *grad, double rho_i, double dt);
   void dummy_pressures(ParticleView &p, Exchange &exchange);
+  void remove_mean_pressure(const ParticleView &p);
 
   FluidConfig cfg_;
   MPI_Comm world_;
