@@ -12,6 +12,7 @@
 #include "host/fix_mps_solid.h"
 #include "host/keywords.h"
 #include "mps/error.h"
+#include "mps/neighbours.h"
 #include "mps/petsc_runtime.h"
 
 using namespace LAMMPS_NS;
@@ -398,10 +399,66 @@ void FixMPS::setup(int)
                                  "restart file; set 'timestep' after read_restart (LIGGGHTS does "
                                  "not restore it)", dt_mps_, restart_dt_).c_str());
   restart_dt_ = -1.0;
+  if (!spacing_checked_) check_spacing();
+  spacing_checked_ = true;
   projection_->reset_times();
   support_checked_ = false;
   projection_->request_support_check();   // counted in the first MPS step
   neighbour_build_seen_ = -1;   // the host rebuilt its lists in setup
+}
+
+// An l0 other than the spacing the atoms were made with calibrates n0, lambda
+// and the PND source for another lattice and nothing else would say so: the
+// mean PND of the fluid particles with a full support, against n0.  Full
+// support: the kernel-weighted mean direction to the neighbours nearly
+// vanishes, which does not depend on l0 (a free-surface particle: about 0.4,
+// one row below the surface: 0.01).
+void FixMPS::check_spacing()
+{
+  constexpr double FULL_SUPPORT = 0.1;   // |sum w e_ij| / sum w below this
+  constexpr double RATIO_LOW = 0.9, RATIO_HIGH = 1.1;   // doc/fix_mps.rst, "Initial spacing"
+  refresh_view();
+  std::vector<int> include(view_.nall);
+  for (int i = 0; i < view_.nall; ++i) include[i] = kind_[i] != mps::KIND_NONE;
+  mps::NeighbourList list;
+  try {
+    mps::build_neighbours(atom->x, view_.nlocal, view_.nall, cfg_.dimension, projection_->kernel(),
+                          include.data(), list);
+  } catch (const mps::Error &e) {
+    mpsdem::fail_one(error, FLERR, format("fix mps (setup): %s", e.what()));
+  }
+  double mine[3] = {0.0, 0.0, 0.0};   // PND sum, nearest-distance sum, count
+  for (int i = 0; i < view_.nlocal; ++i) {
+    if (kind_[i] != mps::KIND_FLUID || list.count(i) == 0) continue;
+    double n = 0.0, dir[3] = {0.0, 0.0, 0.0}, nearest = cfg_.re;
+    for (int k = list.start[i]; k < list.start[i + 1]; ++k) {
+      const double w = list.weight[k], r = list.dist[k];
+      n += w;
+      for (int d = 0; d < 3; ++d) dir[d] += w * list.dx[3 * k + d] / r;
+      nearest = std::min(nearest, r);
+    }
+    if (n <= 0.0 || std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]) > FULL_SUPPORT * n)
+      continue;
+    mine[0] += n;
+    mine[1] += nearest;
+    mine[2] += 1.0;
+  }
+  double all[3];
+  MPI_Allreduce(mine, all, 3, MPI_DOUBLE, MPI_SUM, world);
+  if (all[2] < 1.0 || comm->me != 0) return;   // no particle with a full support: cannot tell
+  const double ratio = all[0] / all[2] / projection_->lattice().n0;
+  const double spacing = all[1] / all[2];
+  const std::string msg = format("fix mps: initial spacing: %ld fluid particles with a full support, "
+                                 "mean PND %.4g n0, mean nearest-neighbour distance %g (l0 = %g)\n",
+                                 (long) all[2], ratio, spacing, cfg_.l0);
+  if (screen) fputs(msg.c_str(), screen);
+  if (logfile) fputs(msg.c_str(), logfile);
+  if (ratio < RATIO_LOW || ratio > RATIO_HIGH)
+    error->warning(FLERR, format("fix mps: l0 = %g does not match the initial particle spacing: the "
+                                 "fluid particles with a full support have a mean PND of %.3g n0 "
+                                 "(%g to %g expected) and their nearest neighbours at %g on average; "
+                                 "set l0 to the spacing the atoms were created with (here about %.3g)",
+                                 cfg_.l0, ratio, RATIO_LOW, RATIO_HIGH, spacing, spacing).c_str());
 }
 
 // Time per phase of the MPS step over the run (max over ranks), in the style of

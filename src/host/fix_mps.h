@@ -74,6 +74,7 @@ class FixMPS : public Fix, public mps::Exchange {
   void stage_explicit();
   void stage_projection();
   void check_lost_particles();
+  void check_spacing();
   void update_gravity();
   double density_of(int i) const;
   void report_step();
@@ -107,6 +108,7 @@ class FixMPS : public Fix, public mps::Exchange {
   double restart_dt_ = -1.0;   // MPS time step stored in the restart file read
   bool stage_pending_ = false;
   bool support_checked_ = false;   // dummy coverage warning given or not needed
+  bool spacing_checked_ = false;   // l0 against the initial spacing, at the first setup
   long neighbour_build_seen_ = -1;   // host's neighbor->lastcall at the last projection
   int nall_seen_ = -1;
   long fluid_count_ = -1;

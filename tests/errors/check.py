@@ -228,7 +228,16 @@ WARNINGS += [
     body_case("DEM step too large for the contact stiffness", "is above t_c/20",
               solid="rho 2650 hertz 1e6 0.25", dt="5e-3"),
 ]
+# l0 against the tank's lattice spacing 0.01 (a later l0 overrides the first)
+WARNINGS += [
+    case("l0 half the spacing", "l0 = 0.005 does not match the initial particle spacing",
+         steps=1, extra="l0 0.005 courant 100", hosts=("lammps", "liggghts")),
+    case("l0 twice the spacing", "l0 = 0.02 does not match the initial particle spacing",
+         steps=1, extra="l0 0.02 courant 100", hosts=("lammps", "liggghts")),
+]
 NO_WARNING = [
+    case("l0 the spacing", "does not match the initial particle spacing", steps=1,
+         hosts=("lammps", "liggghts")),
     case("dummy rows enough for re", "dummy rows probably do not cover", steps=3),
     case("dummy rows enough for the Wendland re", "dummy rows probably do not cover",
          extra="kernel wendland", steps=3),
