@@ -240,3 +240,82 @@ TEST(PPE, ClippingAndLiteratureConstants)
   const double kappa = calibrate_lattice(2, l0, Kernel(KernelType::Traditional, 2.1 * l0)).kappa;
   EXPECT_NEAR(literature / calibrated, kappa, 1e-8);
 }
+
+namespace {
+
+// the periodic 1D Laplacian -p_{i-1} + 2 p_i - p_{i+1}: every row sums to
+// zero, so the constants are its null space
+SparseRows periodic_laplacian(int n, const std::vector<double> &rhs)
+{
+  SparseRows rows;
+  for (int i = 0; i < n; ++i) {
+    rows.add((i + n - 1) % n, -1.0);
+    rows.add(i, 2.0);
+    rows.add((i + 1) % n, -1.0);
+    rows.end_row(rhs[i]);
+  }
+  return rows;
+}
+
+}  // namespace
+
+// doc/theory.md, "flows without a free surface": a right-hand side with a
+// non-zero mean has no solution; the solver drops the mean and solves on
+// the range, p'' = -(b - mean b), which for b_i = 1 + cos(2 pi i / n) is
+// cos(2 pi i / n) / (2 - 2 cos(2 pi / n)) plus a constant
+TEST(PPE, PureNeumannSolvesOnTheRange)
+{
+  const int n = 64;
+  std::vector<double> b(n), p(n, 0.0);
+  const double k = 2.0 * M_PI / n;
+  for (int i = 0; i < n; ++i) b[i] = 1.0 + std::cos(k * i);
+  PressureSolver solver(MPI_COMM_WORLD, 1e-10, 500, 0);
+  const SolveReport report = solver.solve(periodic_laplacian(n, b), p);
+  ASSERT_TRUE(report.converged()) << report.reason_name << ": " << report.diagnostics;
+  EXPECT_TRUE(report.singular);
+  double mean = 0.0;
+  for (double v : p) mean += v / n;
+  for (int i = 0; i < n; ++i)
+    EXPECT_NEAR(p[i] - mean, std::cos(k * i) / (2.0 - 2.0 * std::cos(k)), 1e-6);
+}
+
+// one Dirichlet row anchors the pressure: not singular
+TEST(PPE, OneDirichletRowIsNotSingular)
+{
+  const int n = 16;
+  SparseRows rows;
+  for (int i = 0; i < n; ++i) {
+    if (i == 0) {
+      rows.add(0, 1.0);
+      rows.end_row(0.0);
+      continue;
+    }
+    // the Dirichlet column moves to the right-hand side (it is 0)
+    if (i - 1 != 0) rows.add(i - 1, -1.0);
+    rows.add(i, 2.0);
+    if ((i + 1) % n != 0) rows.add((i + 1) % n, -1.0);
+    rows.end_row(1.0);
+  }
+  std::vector<double> p(n, 0.0);
+  PressureSolver solver(MPI_COMM_WORLD, 1e-10, 500, 0);
+  const SolveReport report = solver.solve(rows, p);
+  ASSERT_TRUE(report.converged());
+  EXPECT_FALSE(report.singular);
+}
+
+// a failed solve says what its reason means and what to do: a symmetric
+// matrix is called symmetric, the residual history and the advice follow
+TEST(PPE, FailureNamesReasonHistoryAndAdvice)
+{
+  const int n = 400;
+  std::vector<double> b(n), p(n, 0.0);
+  for (int i = 0; i < n; ++i) b[i] = std::cos(2.0 * M_PI * i / n);
+  PressureSolver solver(MPI_COMM_WORLD, 1e-12, 3, 0);
+  const SolveReport report = solver.solve(periodic_laplacian(n, b), p);
+  ASSERT_FALSE(report.converged());
+  EXPECT_EQ(report.reason_name, "DIVERGED_ITS");
+  EXPECT_NE(report.diagnostics.find(", symmetric,"), std::string::npos) << report.diagnostics;
+  EXPECT_NE(report.diagnostics.find("residual/initial"), std::string::npos) << report.diagnostics;
+  EXPECT_NE(report.diagnostics.find("raise the limit"), std::string::npos) << report.diagnostics;
+  EXPECT_NE(report.diagnostics.find("no free surface"), std::string::npos) << report.diagnostics;
+}
