@@ -59,6 +59,7 @@ FixMPS::FixMPS(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
   restart_peratom = 1;
   restart_global = 1;   // the MPS time step, to catch a host that does not restore it
   comm_forward = 6;   // largest forward: correction shift + velocity
+  create_attribute = 1;   // atoms created during a run start without history
 
   grow_arrays(atom->nmax);
   atom->add_callback(0);
@@ -773,6 +774,13 @@ void FixMPS::grow_arrays(int nmax)
   memory->grow(rate_k_, nmax, "mps:rate_k");
   memory->grow(peratom_, nmax, PERATOM_COLUMNS, "mps:peratom");
   array_atom = peratom_;
+}
+
+void FixMPS::set_arrays(int i)
+{
+  pressure_[i] = density_[i] = surface_[i] = rate_k_[i] = 0.0;
+  pnd_k_[i] = -1.0;   // ECS: no level-k state yet
+  for (int k = 0; k < PERATOM_COLUMNS; ++k) peratom_[i][k] = 0.0;
 }
 
 void FixMPS::copy_arrays(int i, int j, int)

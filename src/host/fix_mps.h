@@ -26,6 +26,7 @@ class FixMPS : public Fix, public mps::Exchange {
   double compute_vector(int) override;
 
   void grow_arrays(int) override;
+  void set_arrays(int) override;
   void copy_arrays(int, int, int) override;
   int pack_exchange(int, double *) override;
   int unpack_exchange(int, double *) override;
@@ -58,6 +59,10 @@ class FixMPS : public Fix, public mps::Exchange {
   double viscosity() const { return cfg_.nu; }
   int dimension() const { return cfg_.dimension; }
   int every() const { return every_; }
+  // for fix mps/open: its buffers are wall particles; fluid it turns into
+  // outflow buffer is not lost
+  int wall_groupbit() const { return wall_bit_; }
+  void discount_fluid(long n) { if (fluid_count_ >= 0) fluid_count_ -= n; }
   const double *gravity() const { return projection_->config().gravity; }
 
   // for fix mps/solid: the solids coupled to this fluid
