@@ -4,7 +4,38 @@
 #include <cmath>
 #include <cstdarg>
 
+#include "output.h"
+#include "thermo.h"
+
+#if defined(MPSDEM_HOST_LIGGGHTS)
+namespace {
+// Thermo::lostflag is private in LIGGGHTS; an explicit instantiation may
+// name it (C++17 [temp.explicit]/14, as register_styles.cpp does for Modify)
+struct LostFlagTag { using type = int LAMMPS_NS::Thermo::*; friend type member_of(LostFlagTag); };
+template <class Tag, typename Tag::type Member> struct Grant {
+  friend typename Tag::type member_of(Tag) { return Member; }
+};
+template struct Grant<LostFlagTag, &LAMMPS_NS::Thermo::lostflag>;
+}  // namespace
+#endif
+
 namespace mpsdem {
+
+LostAtoms lost_atoms(LAMMPS_NS::LAMMPS *lmp)
+{
+  LAMMPS_NS::Thermo *thermo = lmp->output ? lmp->output->thermo : nullptr;
+  if (!thermo) return LostAtoms::ERROR;
+#if defined(MPSDEM_HOST_LIGGGHTS)
+  if (!thermo->modified) return LostAtoms::ERROR;
+  // thermo.cpp's file-local enum {IGNORE, WARN, ERROR}
+  const int flag = thermo->*member_of(LostFlagTag());
+  return flag == 0 ? LostAtoms::IGNORE : flag == 1 ? LostAtoms::WARN : LostAtoms::ERROR;
+#else
+  const int flag = thermo->lostflag;
+  return flag == LAMMPS_NS::Thermo::IGNORE ? LostAtoms::IGNORE
+         : flag == LAMMPS_NS::Thermo::WARN ? LostAtoms::WARN : LostAtoms::ERROR;
+#endif
+}
 
 std::string format(const char *fmt, ...)
 {

@@ -79,4 +79,10 @@ const double *restart_values(double **extra, int i, int nth, int &count);
 // Index of a fix by ID, -1 if none (the lookup functions differ between hosts).
 int find_fix(LAMMPS_NS::Modify *modify, const char *id);
 
+// What `thermo_modify lost` asks for atoms that left the box.  LIGGGHTS keeps
+// the setting private and defaults to ignore: there it counts only once the
+// script gave thermo_modify, else ERROR (LAMMPS's default).
+enum class LostAtoms { ERROR, WARN, IGNORE };
+LostAtoms lost_atoms(LAMMPS_NS::LAMMPS *lmp);
+
 }  // namespace mpsdem

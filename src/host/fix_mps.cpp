@@ -27,7 +27,7 @@ const char *density_form_name(mps::DensityForm form)
 enum { PERATOM_PRESSURE, PERATOM_DENSITY, PERATOM_SURFACE, PERATOM_RHO, PERATOM_STAB_PRESSURE,
        PERATOM_STAB_ARTIFICIAL, PERATOM_COLUMNS };
 enum { VEC_ITERATIONS, VEC_RESIDUAL, VEC_COURANT, VEC_SURFACE, VEC_SPEED, VEC_DS_PAIRS,
-       VEC_SPP, VEC_GC_FALLBACK, VEC_SIZE };
+       VEC_SPP, VEC_GC_FALLBACK, VEC_LOST, VEC_SIZE };
 // values per atom in exchange buffers and restart files (after the count)
 constexpr int STATE_VALUES = 5;
 }  // namespace
@@ -700,12 +700,22 @@ void FixMPS::check_lost_particles()
     if (atom->mask[i] & groupbit) ++mine;
   long total = 0;
   MPI_Allreduce(&mine, &total, 1, MPI_LONG, MPI_SUM, world);
-  if (fluid_count_ >= 0 && total < fluid_count_)
-    mpsdem::fail_all(error, FLERR, format("fix mps: %ld of %ld fluid particles were lost by step %ld (they "
-                             "left the box through a non-periodic boundary); close the domain "
-                             "with wall particles, enlarge the box, or use shrink-wrapped "
-                             "boundaries", fluid_count_ - total, fluid_count_,
-                             (long) update->ntimestep));
+  if (fluid_count_ >= 0 && total < fluid_count_) {
+    const long lost = fluid_count_ - total;
+    fluid_lost_ += lost;
+    // the host's own setting (thermo_modify lost error|warn|ignore)
+    const mpsdem::LostAtoms policy = mpsdem::lost_atoms(lmp);
+    if (policy == mpsdem::LostAtoms::ERROR)
+      mpsdem::fail_all(error, FLERR, format("fix mps: %ld of %ld fluid particles were lost by step %ld (they "
+                               "left the box through a non-periodic boundary); close the domain "
+                               "with wall particles, enlarge the box, or use shrink-wrapped "
+                               "boundaries ('thermo_modify lost warn' goes on without them)",
+                               lost, fluid_count_, (long) update->ntimestep));
+    if (policy == mpsdem::LostAtoms::WARN && comm->me == 0)
+      error->warning(FLERR, format("fix mps: %ld fluid particles left the box by step %ld, %ld in all "
+                                   "(thermo_modify lost warn); the run goes on without them",
+                                   lost, (long) update->ntimestep, fluid_lost_).c_str());
+  }
   fluid_count_ = total;
 }
 
@@ -720,6 +730,7 @@ double FixMPS::compute_vector(int n)
     case VEC_DS_PAIRS: return static_cast<double>(last_.n_ds_pairs);
     case VEC_SPP: return static_cast<double>(last_.n_spp);
     case VEC_GC_FALLBACK: return static_cast<double>(last_.n_gc_fallback);
+    case VEC_LOST: return static_cast<double>(fluid_lost_);
     default: return 0.0;
   }
 }

@@ -117,6 +117,7 @@ class FixMPS : public Fix, public mps::Exchange {
   long neighbour_build_seen_ = -1;   // host's neighbor->lastcall at the last projection
   int nall_seen_ = -1;
   long fluid_count_ = -1;
+  long fluid_lost_ = 0;   // fluid particles that left the box (thermo_modify lost warn/ignore)
 
   // per-atom state owned by the fix (migrates with atoms)
   double *pressure_ = nullptr;

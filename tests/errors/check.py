@@ -114,6 +114,12 @@ def body_case(name, expect, solid="rho 2650", body=ON_LATTICE, rigid=True, dt="1
                 rigid=rigid, dt=dt, steps=steps, hosts=hosts, base="body")
 
 
+# fluid leaving through the top
+LOST = dict(top="0.101", g="9.81", dt="2e-3", steps=400, extra="courant 100")
+# four particles of the surface thrown out through the top of the box
+JET = dict(top="0.12", steps=40, pre="region jet block 0.08 0.12 0.09 0.1 -0.005 0.005 units box\n"
+                                      "group jet region jet\nvelocity jet set 0.0 2.0 0.0 units box")
+
 CASES = [
     case("unknown keyword", "unknown keyword 'colour'", extra="colour blue", hosts=("lammps", "liggghts")),
     case("missing value", "keyword 'rho' needs 1 value", extra="rho"),
@@ -127,8 +133,11 @@ CASES = [
          hosts=("lammps", "liggghts")),
     case("ppe not converging", "did not converge: DIVERGED_ITS", extra="max_iter 1 -mps_pc_type jacobi"),
     case("nan velocity", "non-finite position", pre="variable huge atom 1e308*1e308\nset group water vx v_huge"),
-    case("lost atoms", "fluid particles were lost", top="0.101", g="9.81", dt="2e-3", steps=400,
-         extra="courant 100"),
+    case("lost atoms", "fluid particles were lost", hosts=("lammps", "liggghts"), **LOST),
+    case("lost atoms by default", "4 of 200 fluid particles were lost", hosts=("lammps", "liggghts"),
+         **JET),
+    case("lost atoms with lost error", "4 of 200 fluid particles were lost",
+         post="thermo_modify lost error", hosts=("lammps", "liggghts"), **JET),
     case("unknown kernel", "unknown kernel 'cubic'", extra="kernel cubic"),
     case("unknown scheme", "scheme 'CMPS-XYZ': unknown option 'XYZ'", extra="scheme CMPS-XYZ",
          hosts=("lammps", "liggghts")),
@@ -235,7 +244,18 @@ WARNINGS += [
     case("l0 twice the spacing", "l0 = 0.02 does not match the initial particle spacing",
          steps=1, extra="l0 0.02 courant 100", hosts=("lammps", "liggghts")),
 ]
+# the host's thermo_modify lost setting lets the run go on without them
+WARNINGS += [
+    case("lost atoms with lost warn", "4 fluid particles left the box by step",
+         post="thermo_modify lost warn", hosts=("lammps", "liggghts"), **JET),
+    # not a warning: the count in the fix's global vector, element 9
+    case("lost atoms counted", "fluid particles lost: 4",
+         post="thermo_modify lost ignore\nvariable lost equal f_water[9]\n"
+              "fix count all print 40 'fluid particles lost: ${lost}'", hosts=("lammps", "liggghts"), **JET),
+]
 NO_WARNING = [
+    case("lost atoms with lost ignore", "fluid particles left the box",
+         post="thermo_modify lost ignore", hosts=("lammps", "liggghts"), **JET),
     case("l0 the spacing", "does not match the initial particle spacing", steps=1,
          hosts=("lammps", "liggghts")),
     case("dummy rows enough for re", "dummy rows probably do not cover", steps=3),
