@@ -59,9 +59,10 @@ class FixMPS : public Fix, public mps::Exchange {
   double viscosity() const { return cfg_.nu; }
   int dimension() const { return cfg_.dimension; }
   int every() const { return every_; }
-  // for fix mps/open: its buffers are wall particles; fluid it turns into
-  // outflow buffer is not lost
+  // for fix mps/open: its inflow buffer is wall and dummy particles; fluid it
+  // deletes at the outlet is not lost
   int wall_groupbit() const { return wall_bit_; }
+  int dummy_groupbit() const { return dummy_bit_; }
   void discount_fluid(long n) { if (fluid_count_ >= 0) fluid_count_ -= n; }
   const double *gravity() const { return projection_->config().gravity; }
 
