@@ -221,6 +221,14 @@ void FixMPS::parse_arguments(int narg, char **arg)
   kw.add("beta", 1, [&](char **v) {
     cfg_.beta = kw.in_range("beta", v[0], 0.0, 1.0, true, true, "(default 0.97)");
   });
+  kw.add("free_surface", 1, [&](char **v) {
+    cfg_.free_surface = kw.choice("free_surface", v[0], {"yes", "no"},
+                                  "no: an enclosed or periodic flow, no particle is flagged") == 0;
+  });
+  kw.add("wall_velocity", 1, [&](char **v) {
+    cfg_.wall_mirror = kw.choice("wall_velocity", v[0], {"mirror", "own"},
+                                 "mirror: no slip on the wall line; own: the particles' velocities") == 0;
+  });
   kw.add("surface_aux", 1, [&](char **v) {
     cfg_.aux_threshold = kw.in_range("surface_aux", v[0], 0.0, INFINITY, false, false, "(0 = off)");
   });

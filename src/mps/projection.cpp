@@ -85,11 +85,14 @@ void Projection::explicit_stage(ParticleView &p, Exchange &exchange, double dt, 
       mark_included(p);
       build_neighbours(p.x, p.nlocal, p.nall, cfg_.dimension, kernel_, include_.data(), list_);
     }
+    // the wall depths change only with the atoms' order (walls are rigid)
+    if (cfg_.wall_mirror && !(same_atoms && static_cast<int>(wall_depth_.size()) == p.nall))
+      measure_wall_depths(p, exchange);
     clock.lap(PhaseTimes::NEIGHBOURS);
     for (int i = 0; i < p.nlocal; ++i) {
       if (p.kind[i] != KIND_FLUID) continue;
       double lap[3];
-      ops_.laplacian(list_, p.v, i, lap);   // eq. 1.4 on u
+      viscous_laplacian(p, i, lap);   // eq. 1.4 on u
       const double nu = p.viscosity ? p.viscosity[i] : cfg_.nu;
       for (int d = 0; d < 3; ++d) accel[3 * i + d] = nu * lap[d];
     }
@@ -103,6 +106,72 @@ void Projection::explicit_stage(ParticleView &p, Exchange &exchange, double dt, 
     }
   }
   clock.lap(PhaseTimes::EXPLICIT);
+}
+
+// The distance of each wall and dummy particle to the wall line, which lies
+// l0/2 beyond the wall's surface row (doc/theory.md, "where the wall is"):
+// a particle with fewer than 2 dim wall or dummy neighbours within 1.1 l0
+// lies on the surface, at depth l0/2; any other one is l0/2 deeper than its
+// nearest surface neighbour.  Particles with no surface neighbour within re
+// get -1 and keep their own velocity.
+void Projection::measure_wall_depths(ParticleView &p, Exchange &exchange)
+{
+  const double l0 = cfg_.l0;
+  auto is_wall = [&](int j) { return p.kind[j] == KIND_WALL || p.kind[j] == KIND_DUMMY; };
+  wall_exposed_.assign(p.nall, 0.0);
+  wall_depth_.assign(p.nall, -1.0);
+  for (int i = 0; i < p.nlocal; ++i) {
+    if (!is_wall(i)) continue;
+    int close = 0;
+    for (int k = list_.start[i]; k < list_.start[i + 1]; ++k)
+      close += is_wall(list_.index[k]) && list_.dist[k] < 1.1 * l0;
+    wall_exposed_[i] = close < 2 * cfg_.dimension ? 1.0 : 0.0;
+  }
+  exchange.forward({wall_exposed_.data()}, {});
+  for (int i = 0; i < p.nlocal; ++i) {
+    if (!is_wall(i)) continue;
+    if (wall_exposed_[i] != 0.0) {
+      wall_depth_[i] = 0.5 * l0;
+      continue;
+    }
+    for (int k = list_.start[i]; k < list_.start[i + 1]; ++k) {
+      const int j = list_.index[k];
+      if (!is_wall(j) || wall_exposed_[j] == 0.0) continue;
+      const double d = list_.dist[k] + 0.5 * l0;
+      if (wall_depth_[i] < 0.0 || d < wall_depth_[i]) wall_depth_[i] = d;
+    }
+  }
+  exchange.forward({wall_depth_.data()}, {});
+}
+
+// nu <lap u>_i of eq. 1.4 with no-slip walls: with wall_mirror the wall
+// and dummy velocities are extrapolated through the wall line, so a pair
+// term (u_j^mirror - u_i) is beta (u_j - u_i), beta = 1 + d_j / d_i, where
+// d_i = min_j (r_ij - d_j) is i's distance to the line, held at or above
+// l0/4 so a particle pressed against the wall does not get an unbounded beta.
+void Projection::viscous_laplacian(const ParticleView &p, int i, double out[3]) const
+{
+  if (!cfg_.wall_mirror) {
+    ops_.laplacian(list_, p.v, i, out);
+    return;
+  }
+  double d_i = -1.0;
+  for (int k = list_.start[i]; k < list_.start[i + 1]; ++k) {
+    const int j = list_.index[k];
+    if (wall_depth_[j] < 0.0) continue;
+    const double d = list_.dist[k] - wall_depth_[j];
+    if (d_i < 0.0 || d < d_i) d_i = d;
+  }
+  d_i = std::max(d_i, 0.25 * cfg_.l0);
+  double s[3] = {0.0, 0.0, 0.0};
+  for (int k = list_.start[i]; k < list_.start[i + 1]; ++k) {
+    const int j = list_.index[k];
+    const double beta = wall_depth_[j] < 0.0 ? 1.0 : 1.0 + wall_depth_[j] / d_i;
+    const double w = beta * list_.weight[k];
+    for (int d = 0; d < 3; ++d) s[d] += (p.v[j][d] - p.v[i][d]) * w;
+  }
+  const double f = ops_.laplacian_factor();
+  for (int d = 0; d < 3; ++d) out[d] = f * s[d];
 }
 
 // Collision model of practical MPS codes (Koshizuka's MPS; Lee et al. 2011,
@@ -170,6 +239,10 @@ bool Projection::clip_negative(const ParticleView &p, int i) const
   }
   for (int k = list_.start[i]; k < list_.start[i + 1]; ++k) {
     const int j = list_.index[k];
+    // P = 0 walls are not a surface: clipping next to them keeps the fluid
+    // from being held against the wall, it rarefies, and the free-surface
+    // test then flags interior particles (doc/theory.md)
+    if (cfg_.wall_pressure_zero && p.kind[j] == KIND_WALL) continue;
     if (has_pressure(p.kind[j]) && column_[j] < 0.0) return true;
   }
   return false;
@@ -596,7 +669,8 @@ StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, dou
     if (p.kind[i] == KIND_FLUID) ++local_fluid;
     if (p.kind[i] == KIND_WALL && cfg_.wall_pressure_zero) continue;   // a P = 0 point
     row_of_[i] = static_cast<int>(local_rows++);
-    if (ops_.is_free_surface(list_, p.density[i], i, cfg_.beta, cfg_.aux_threshold)) {
+    if (cfg_.free_surface &&
+        ops_.is_free_surface(list_, p.density[i], i, cfg_.beta, cfg_.aux_threshold)) {
       p.surface[i] = 1.0;
       ++local_surface;
     }

@@ -33,6 +33,10 @@ struct FluidConfig {
   double rho = 1000.0;
   double nu = 0.0;           // kinematic viscosity
   double gravity[3] = {0.0, 0.0, 0.0};
+  // false: the scene has no free surface (an enclosed or periodic flow),
+  // no particle is tested or flagged, and the PPE is solved on its range
+  // (doc/theory.md, "flows without a free surface")
+  bool free_surface = true;
   double beta = 0.97;        // free-surface threshold (eq. 1.6)
   double aux_threshold = 0.2;// auxiliary surface test (eq. 1.7), 0 = off
   // Which negative pressures are set to zero after the solve (SCHEMES.md
@@ -69,6 +73,13 @@ struct FluidConfig {
   // and its stabilising part (P_hat / CMPS repulsion, DS), for the
   // stab_ratio diagnostics of BENCHMARKS.md; off: costs nothing
   bool stabiliser_stats = false;
+  // no-slip walls (doc/theory.md, "where the wall is"): in the viscous term
+  // a wall or dummy particle j seen by fluid particle i carries the velocity
+  // extrapolated through the wall line, u_w + (1 - beta)(u_i - u_w) with
+  // beta = 1 + d_j / d_i (Morris, Fox & Zhu 1997), so u = u_w on the line
+  // halfway between the fluid and the first wall row; false: the wall and
+  // dummy particles' own velocities (no slip one row too far out)
+  bool wall_mirror = true;
 };
 
 // Host arrays, refreshed before each call (the host may reallocate them).
@@ -207,6 +218,8 @@ class Projection {
   void gradient_stats(const GradientInput &in, int i, const double *grad, double rho_i, double dt);
   void dummy_pressures(ParticleView &p, Exchange &exchange);
   void remove_mean_pressure(const ParticleView &p);
+  void measure_wall_depths(ParticleView &p, Exchange &exchange);
+  void viscous_laplacian(const ParticleView &p, int i, double out[3]) const;
 
   FluidConfig cfg_;
   MPI_Comm world_;
@@ -233,6 +246,10 @@ class Projection {
   std::vector<double> dummy_column_, dummy_offset_;
   std::vector<int> dummy_wall_;
   std::vector<int> gradient_kind_;   // kind, with linked dummies as walls
+  // wall_mirror: per local+ghost wall or dummy particle, its distance to the
+  // wall line (-1: none within reach), and whether it lies on the wall's
+  // surface (fewer than 2 dim wall neighbours at l0)
+  std::vector<double> wall_depth_, wall_exposed_;
   // solids placed for the PPE: their host positions and velocities, 3 per
   // local+ghost particle, and the placement shift being forwarded
   std::vector<double> solid_x_, solid_v_, solid_shift_;
