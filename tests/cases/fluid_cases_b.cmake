@@ -14,3 +14,9 @@ add_test(NAME regression_sloshing_quick
 set_tests_properties(regression_dam_break_quick regression_vibrated_gravity_quick
   regression_vibrated_gravity_quick_wendland regression_sloshing_quick
   PROPERTIES ENVIRONMENT "${MPSDEM_CASES_B_ENV}" TIMEOUT 300)
+# dam_break_ko at its full resolution to t = 0.4 s, past the run-up jet on
+# the right wall that used to leave the box at 0.36 s (about 15 s)
+add_test(NAME regression_dam_break_ko_t04
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/validate dam_break_ko --set t_end=0.4
+                 --tag lammps-np1-t0.4)
+set_tests_properties(regression_dam_break_ko_t04 PROPERTIES ENVIRONMENT "${MPSDEM_CASES_B_ENV}" TIMEOUT 300)
