@@ -20,3 +20,15 @@ add_test(NAME regression_dam_break_ko_t04
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/validate dam_break_ko --set t_end=0.4
                  --tag lammps-np1-t0.4)
 set_tests_properties(regression_dam_break_ko_t04 PROPERTIES ENVIRONMENT "${MPSDEM_CASES_B_ENV}" TIMEOUT 300)
+# tools/validate dam_break_ko derives dt from the Courant number: a --set cfl
+# reaches it (dt = 0.4 l0 / sqrt(4 g a) at res 18), a cfl with a dt is refused
+add_test(NAME validate_dam_break_ko_cfl
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/validate dam_break_ko --quick --set cfl=0.4
+                 --set t_end=0.003 --tag lammps-np1-cfl0.4-quick)
+add_test(NAME validate_dam_break_ko_cfl_and_dt
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/validate dam_break_ko --quick --set cfl=0.4
+                 --set dt=1e-4 --set t_end=0.003 --tag lammps-np1-cfl-dt-quick)
+set_tests_properties(validate_dam_break_ko_cfl PROPERTIES ENVIRONMENT "${MPSDEM_CASES_B_ENV}" TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "\"dt\": 0\\.00135549")
+set_tests_properties(validate_dam_break_ko_cfl_and_dt PROPERTIES ENVIRONMENT "${MPSDEM_CASES_B_ENV}" TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "takes --set dt=\\.\\.\\. or --set cfl=\\.\\.\\., not both")
