@@ -84,6 +84,9 @@ set_tests_properties(parity_ranks_lammps parity_ranks_liggghts parity_hosts
 add_test(NAME dump_h5 COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dump_h5_check.py
          --bin ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(dump_h5 PROPERTIES TIMEOUT 300)
+# the same files in ParaView's XDMF readers (pvpython; skipped without ParaView)
+add_test(NAME paraview_xdmf COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/paraview/check.py)
+set_tests_properties(paraview_xdmf PROPERTIES ENVIRONMENT "${MPSDEM_ENV}" TIMEOUT 600 SKIP_RETURN_CODE 77)
 
 # regression tests of the cases in tools/cases/ (one file per group of cases)
 file(GLOB MPSDEM_CASE_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/cases/*.cmake)

@@ -6,8 +6,9 @@ so that atom IDs do not depend on the rank count) runs 10 steps with a
 snapshot every 5, on 2 ranks and on 1 rank.  The .h5 is read
 with h5py: particle count = atom count, unique IDs, finite fields, time
 attributes; every DataItem of the .xdmf must name an existing dataset of the
-right shape; 2 ranks must give the same IDs and positions as 1 rank.  A
-missing fix mps must stop the run with a message that says so.
+right shape, the Polyvertex topology must list one vertex per particle (the
+"vertices" dataset, 0..n-1); 2 ranks must give the same IDs and positions as
+1 rank.  A missing fix mps must stop the run with a message that says so.
 
 usage: dump_h5_check.py --bin BUILD/bin [--keep DIR]
 """
@@ -95,6 +96,11 @@ def check_xdmf(workdir, h5):
         assert abs(time - h5[step].attrs["time"]) <= 1e-12, "time of %s differs" % step
         n = int(g.find("Topology").get("NumberOfElements"))
         assert g.find("Topology").get("TopologyType") == "Polyvertex"
+        # the XDMF3 readers see no cell without the connectivity
+        conn = g.find("Topology/DataItem")
+        assert conn is not None and conn.text.strip().endswith("/%s/vertices" % step), \
+            "%s: the Polyvertex topology lists no vertices" % step
+        assert g.find("Topology").get("NodesPerElement") == "1"
         for item in g.iter("DataItem"):
             fname, path = item.text.strip().split(":", 1)
             assert fname == "snap.h5", item.text
@@ -121,6 +127,7 @@ def check_file(workdir, natoms):
             assert g["x"].shape == (n, 3) and g["v"].shape == (n, 3)
             for name in ("pressure", "density", "type", "surface"):
                 assert g[name].shape == (n,), name
+            assert np.array_equal(g["vertices"][()], np.arange(n)), "step %d: vertices are not 0..n-1" % s
             for name in ("x", "v", "pressure", "density"):
                 assert np.all(np.isfinite(g[name][()])), "step %d: %s not finite" % (s, name)
             assert abs(g.attrs["time"] - DT * s) < 1e-12, "step %d: time %g" % (s, g.attrs["time"])

@@ -196,6 +196,11 @@ void H5Writer::write(std::int64_t step, double time, const Snapshot &local)
     dataset("surface", H5T_STD_I32LE, H5T_NATIVE_INT, 1, local.surface);
     dataset("id", H5T_STD_I64LE, H5T_NATIVE_INT64, 1, local.id);
     if (local.with_force) dataset("hydro_force", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3, local.force);
+    // one vertex cell per particle: the XDMF3 readers draw nothing for a
+    // Polyvertex topology without connectivity
+    std::vector<std::int64_t> vertices(static_cast<size_t>(n));
+    for (long long k = 0; k < n; ++k) vertices[k] = offset + k;
+    dataset("vertices", H5T_STD_I64LE, H5T_NATIVE_INT64, 1, vertices.data());
   } catch (const Error &) {
     file.abandon();
     throw;
@@ -237,15 +242,17 @@ void H5Writer::write_xdmf() const
   for (const Entry &e : entries_) {
     const std::string path = h5 + ":/step_" + std::to_string(static_cast<long long>(e.step));
     const long long N = e.count;
-    // Polyvertex without connectivity: the reader makes one vertex cell per point
+    // one vertex cell per particle, listed (both ParaView XDMF readers draw it)
     std::fprintf(fp,
                  "   <Grid Name=\"step_%lld\" GridType=\"Uniform\">\n"
                  "    <Time Value=\"%.17g\"/>\n"
-                 "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%lld\" NodesPerElement=\"1\"/>\n"
+                 "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%lld\" NodesPerElement=\"1\">\n"
+                 "     <DataItem Dimensions=\"%lld\" NumberType=\"Int\" Precision=\"8\" Format=\"HDF\">%s/vertices</DataItem>\n"
+                 "    </Topology>\n"
                  "    <Geometry GeometryType=\"XYZ\">\n"
                  "     <DataItem Dimensions=\"%lld 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s/x</DataItem>\n"
                  "    </Geometry>\n",
-                 static_cast<long long>(e.step), e.time, N, N, path.c_str());
+                 static_cast<long long>(e.step), e.time, N, N, path.c_str(), N, path.c_str());
     std::fprintf(fp,
                  "    <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n"
                  "     <DataItem Dimensions=\"%lld 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s/v</DataItem>\n"
