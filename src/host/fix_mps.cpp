@@ -430,12 +430,17 @@ void FixMPS::check_spacing()
   std::vector<int> include(view_.nall);
   for (int i = 0; i < view_.nall; ++i) include[i] = kind_[i] != mps::KIND_NONE;
   mps::NeighbourList list;
+  int failed = 0, any_failed = 0;
   try {
     mps::build_neighbours(atom->x, view_.nlocal, view_.nall, cfg_.dimension, projection_->kernel(),
                           include.data(), list);
-  } catch (const mps::Error &e) {
-    mpsdem::fail_one(error, FLERR, format("fix mps (setup): %s", e.what()));
+  } catch (const mps::Error &) {
+    failed = 1;
   }
+  // coincident or non-finite positions: the first step, or the solid fix's
+  // own set-up check, names them; this diagnosis leaves them be (on all ranks)
+  MPI_Allreduce(&failed, &any_failed, 1, MPI_INT, MPI_MAX, world);
+  if (any_failed) return;
   double mine[3] = {0.0, 0.0, 0.0};   // PND sum, nearest-distance sum, count
   for (int i = 0; i < view_.nlocal; ++i) {
     if (kind_[i] != mps::KIND_FLUID || list.count(i) == 0) continue;
