@@ -38,6 +38,7 @@ add_library(mpsdem_numerics STATIC
   src/mps/bodies.cpp
   src/mps/occupation.cpp
   src/mps/sphere_exchange.cpp
+  src/mps/open_boundary.cpp
   src/mps/petsc_runtime.cpp
   src/mps/h5_writer.cpp)
 target_include_directories(mpsdem_numerics PUBLIC src ${HDF5_C_INCLUDE_DIRS})
@@ -51,6 +52,7 @@ set(MPSDEM_HOST_SOURCES
   src/host/fix_mps.cpp
   src/host/fix_mps_solid.cpp
   src/host/fix_mps_solid_spheres.cpp
+  src/host/fix_mps_open.cpp
   src/host/compute_mps_probe.cpp
   src/host/compute_mps_front.cpp
   src/host/dump_mps_h5.cpp

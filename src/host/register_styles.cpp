@@ -8,6 +8,7 @@
 #include "host/compute_mps_probe.h"
 #include "host/dump_mps_h5.h"
 #include "host/fix_mps.h"
+#include "host/fix_mps_open.h"
 #include "host/fix_mps_solid.h"
 #include "output.h"
 
@@ -17,6 +18,7 @@ namespace {
 
 Fix *create_fix_mps(LAMMPS *lmp, int narg, char **arg) { return new FixMPS(lmp, narg, arg); }
 Fix *create_fix_mps_solid(LAMMPS *lmp, int narg, char **arg) { return new FixMPSSolid(lmp, narg, arg); }
+Fix *create_fix_mps_open(LAMMPS *lmp, int narg, char **arg) { return new FixMPSOpen(lmp, narg, arg); }
 
 #if defined(MPSDEM_HOST_LAMMPS)
 Dump *create_dump_mps_h5(LAMMPS *lmp, int narg, char **arg) { return new DumpMPSH5(lmp, narg, arg); }
@@ -54,7 +56,7 @@ namespace mpsdem {
 
 const char *style_list()
 {
-  return "  fix mps\n  fix mps/solid\n  compute mps/probe\n  compute mps/front\n  dump mps/h5\n";
+  return "  fix mps\n  fix mps/solid\n  fix mps/open\n  compute mps/probe\n  compute mps/front\n  dump mps/h5\n";
 }
 
 void register_styles(LAMMPS *lmp)
@@ -62,12 +64,14 @@ void register_styles(LAMMPS *lmp)
 #if defined(MPSDEM_HOST_LAMMPS)
   (*lmp->modify->fix_map)["mps"] = &create_fix_mps;
   (*lmp->modify->fix_map)["mps/solid"] = &create_fix_mps_solid;
+  (*lmp->modify->fix_map)["mps/open"] = &create_fix_mps_open;
   (*lmp->modify->compute_map)["mps/probe"] = &create_compute<ComputeMPSProbe>;
   (*lmp->modify->compute_map)["mps/front"] = &create_compute<ComputeMPSFront>;
   (*lmp->output->dump_map)["mps/h5"] = &create_dump_mps_h5;
 #else
   (*(lmp->modify->*member_of(FixMapTag()))) ["mps"] = &create_fix_mps;
   (*(lmp->modify->*member_of(FixMapTag()))) ["mps/solid"] = &create_fix_mps_solid;
+  (*(lmp->modify->*member_of(FixMapTag()))) ["mps/open"] = &create_fix_mps_open;
   (*(lmp->modify->*member_of(ComputeMapTag())))["mps/probe"] = &create_compute<ComputeMPSProbe>;
   (*(lmp->modify->*member_of(ComputeMapTag())))["mps/front"] = &create_compute<ComputeMPSFront>;
   // dump mps/h5 is inserted by Output::add_dump in main.cpp (LIGGGHTS has no dump map)
