@@ -1,0 +1,16 @@
+# fix mps/open (doc/fix_mps_open.rst): the zone arithmetic alone, a uniform
+# channel with inflow and outflow on both hosts, 1 and 2 ranks each, and the
+# error messages.
+add_executable(test_open_boundary ${CMAKE_CURRENT_SOURCE_DIR}/open/test_open_boundary.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_main.cpp)
+target_link_libraries(test_open_boundary PRIVATE mpsdem_numerics GTest::gtest)
+add_test(NAME open_boundary_numerics COMMAND test_open_boundary)
+set_tests_properties(open_boundary_numerics PROPERTIES TIMEOUT 60)
+foreach(host lammps liggghts)
+  add_test(NAME open_channel_${host}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/open/check.py channel ${host})
+  set_tests_properties(open_channel_${host} PROPERTIES
+    ENVIRONMENT "MPSDEM_BUILD=${CMAKE_BINARY_DIR}" TIMEOUT 900)
+endforeach()
+add_test(NAME open_errors COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/open/check.py errors)
+set_tests_properties(open_errors PROPERTIES ENVIRONMENT "MPSDEM_BUILD=${CMAKE_BINARY_DIR}" TIMEOUT 300)
