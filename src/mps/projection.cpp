@@ -86,8 +86,12 @@ void Projection::explicit_stage(ParticleView &p, Exchange &exchange, double dt, 
       build_neighbours(p.x, p.nlocal, p.nall, cfg_.dimension, kernel_, include_.data(), list_);
     }
     // the wall depths change only with the atoms' order (walls are rigid)
-    if (cfg_.wall_mirror && !(same_atoms && static_cast<int>(wall_depth_.size()) == p.nall))
-      measure_wall_depths(p, exchange);
+    // (measured on all ranks together: it forwards to the ghosts)
+    if (cfg_.wall_mirror) {
+      int stale = !(same_atoms && static_cast<int>(wall_depth_.size()) == p.nall), any = 0;
+      MPI_Allreduce(&stale, &any, 1, MPI_INT, MPI_MAX, world_);
+      if (any) measure_wall_depths(p, exchange);
+    }
     clock.lap(PhaseTimes::NEIGHBOURS);
     for (int i = 0; i < p.nlocal; ++i) {
       if (p.kind[i] != KIND_FLUID) continue;

@@ -12,6 +12,10 @@ equation did not converge".
                            2 ranks: the pressure gradient is rho g (within 5 %),
                            the fluid's mean pressure is zero, no particle is
                            flagged free surface
+  check.py pzero HOST      examples/channel at 40 rows with wall_pressure zero
+                           to t = 0.6 s: no particle is flagged free surface
+                           (80 were, when negative pressures next to the P = 0
+                           walls were clipped and the fluid there rarefied)
 """
 import math
 import os
@@ -88,6 +92,20 @@ def enclosed(host, work):
     return ok
 
 
+def pzero(host, work):
+    folder = os.path.join(work, "channel")
+    source = os.path.join(HERE, "..", "..", "examples", "channel")
+    variables = {"rows": 40, "t_end": 0.6, "extra": "wall_pressure zero", "thermo_every": 1000,
+                 "potentials": os.path.join(HERE, "..", "..", "potentials")}
+    R.run_in_folder(host, source, ["in.channel"], folder, variables, "in.channel")
+    # series.dat: step, PPE iterations, free-surface count, max speed
+    rows = R.read_ave_time(os.path.join(folder, "series.dat"))
+    flagged = max(r[2] for r in rows)
+    print(f"{host}: at most {flagged:.0f} particles flagged free surface over {len(rows)} steps "
+          f"to t = {rows[-1][0] * 0.1 * (0.01 / 40) ** 2 / 1e-4:.2f} s (limit 0)")
+    return len(rows) > 1000 and flagged == 0
+
+
 if __name__ == "__main__":
-    sys.exit(main({"periodic": periodic, "enclosed": enclosed}, ("lammps", "liggghts"),
+    sys.exit(main({"periodic": periodic, "enclosed": enclosed, "pzero": pzero}, ("lammps", "liggghts"),
                   __doc__))
