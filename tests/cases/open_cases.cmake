@@ -14,3 +14,8 @@ foreach(host lammps liggghts)
 endforeach()
 add_test(NAME open_errors COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/open/check.py errors)
 set_tests_properties(open_errors PROPERTIES ENVIRONMENT "MPSDEM_BUILD=${CMAKE_BINARY_DIR}" TIMEOUT 300)
+# examples/karman's quick variant (the start-up, 0.5 s): LIGGGHTS on 2 ranks
+add_test(NAME open_karman_quick_liggghts_np2
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/open/check.py karman liggghts 2)
+set_tests_properties(open_karman_quick_liggghts_np2 PROPERTIES
+  ENVIRONMENT "MPSDEM_BUILD=${CMAKE_BINARY_DIR}" TIMEOUT 600)

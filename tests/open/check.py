@@ -4,6 +4,9 @@ xhi, walls top and bottom, no gravity.
 
   check.py channel HOST    runs on 1 and 2 ranks; each run, then 1 against 2
   check.py errors          bad input stops with a message naming the fix
+  check.py karman HOST NP  examples/karman's quick variant (the start-up):
+                           it runs, the count stays within 2 N_cross + 1 %,
+                           eq. 5.3.2 holds
 
 What a run must show (N_cross = 20 particles per lattice layer across the
 channel, N_fluid = 1140 at the start):
@@ -174,10 +177,38 @@ def errors():
     return ok
 
 
+def karman(host, np):
+    infile = os.path.join(HERE, "..", "..", "examples", "karman", "in.karman")
+    potentials = os.path.join(HERE, "..", "..", "potentials")
+    with tempfile.TemporaryDirectory() as work:
+        rc, text, folder = run(host, np, work, {"quick": 1, "potentials": potentials}, infile)
+        if rc != 0:
+            print(text[-3000:])
+            print(f"FAIL: karman on {host}, {np} rank(s) did not run ({R.first_error(text)})")
+            return False
+        rows = []
+        for line in open(os.path.join(folder, "wake.dat")):
+            if not line.startswith("#") and line.strip():
+                rows.append([float(v) for v in line.split()])
+    # step, vy_wake, nall, created, deleted, U, Q_in, Q_out, iterations, surface
+    n_cross, n_fluid = 80, 11660
+    n0 = rows[0][2]
+    worst = max(abs(r[2] - n0) for r in rows)
+    flux = max(abs(r[7] - r[6]) / r[6] for r in rows if r[6] > 0)
+    made = rows[-1][3]
+    bound = 2 * n_cross + 0.01 * n_fluid
+    print(f"karman {host} np{np}: {len(rows)} samples to t = {rows[-1][0] * 0.0025:g} s; "
+          f"count {n0:.0f}, largest departure {worst:.0f} (bound {bound:.0f}); created {made:.0f} "
+          f"(3 layers of {n_cross} expected over the ramp); eq. 5.3.2 flux balance {flux:.1e}")
+    return worst <= bound and flux < 1e-9 and made == 3 * n_cross
+
+
 def main():
     args = sys.argv[1:]
     if args[:1] == ["channel"] and len(args) == 2 and args[1] in ("lammps", "liggghts"):
         ok = channel(args[1])
+    elif args[:1] == ["karman"] and len(args) == 3 and args[1] in ("lammps", "liggghts"):
+        ok = karman(args[1], int(args[2]))
     elif args == ["errors"]:
         ok = errors()
     else:
