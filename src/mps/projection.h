@@ -77,9 +77,10 @@ struct FluidConfig {
   // a wall or dummy particle j seen by fluid particle i carries the velocity
   // extrapolated through the wall line, u_w + (1 - beta)(u_i - u_w) with
   // beta = 1 + d_j / d_i (Morris, Fox & Zhu 1997), so u = u_w on the line
-  // halfway between the fluid and the first wall row; false: the wall and
-  // dummy particles' own velocities (no slip one row too far out)
-  bool wall_mirror = true;
+  // halfway between the fluid and the first wall row; false (the default,
+  // which the validated cases were measured with): the wall and dummy
+  // particles' own velocities (no slip one row further out)
+  bool wall_mirror = false;
 };
 
 // Host arrays, refreshed before each call (the host may reallocate them).
