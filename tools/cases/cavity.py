@@ -85,7 +85,7 @@ def variables(quick):
     # profiles are not yet steady, so the quick run checks only that the
     # closed flow runs and approaches Ghia's profiles)
     return {"reynolds": 100, "res": 20 if quick else 50, "t_end": 8.0 if quick else 30.0,
-            "default_scheme": "MPS-GC-DS"}
+            "cfl": 0.2, "default_scheme": "MPS-GC-DS"}
 
 
 def metrics(rundir, variables, log):
