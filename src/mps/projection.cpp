@@ -258,6 +258,10 @@ void Projection::place_space_potentials(const ParticleView &p)
 {
   if (!cfg_.scheme.spp) return;   // spp_of() answers "none" without storage
   spp_.assign(p.nlocal, SpacePotential());
+  // an SPP stands for void next to a free surface; a scene without one
+  // (free_surface no) has none, and its P = 0 points would anchor and
+  // distort the pressure of a closed flow
+  if (!cfg_.free_surface) return;
   for (int i = 0; i < p.nlocal; ++i)
     if (p.kind[i] == KIND_FLUID)
       spp_[i] = place_spp(list_, kernel_, i, p.density[i], lattice().n0,
