@@ -54,6 +54,7 @@ set(MPSDEM_HOST_SOURCES
   src/host/fix_mps_solid_spheres.cpp
   src/host/fix_mps_open.cpp
   src/host/compute_mps_probe.cpp
+  src/host/compute_mps_force.cpp
   src/host/compute_mps_front.cpp
   src/host/dump_mps_h5.cpp
   src/host/register_styles.cpp

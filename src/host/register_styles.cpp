@@ -4,6 +4,7 @@
 #include <string>
 
 #include "host/compat.h"
+#include "host/compute_mps_force.h"
 #include "host/compute_mps_front.h"
 #include "host/compute_mps_probe.h"
 #include "host/dump_mps_h5.h"
@@ -56,7 +57,7 @@ namespace mpsdem {
 
 const char *style_list()
 {
-  return "  fix mps\n  fix mps/solid\n  fix mps/open\n  compute mps/probe\n  compute mps/front\n  dump mps/h5\n";
+  return "  fix mps\n  fix mps/solid\n  fix mps/open\n  compute mps/probe\n  compute mps/front\n  compute mps/force\n  dump mps/h5\n";
 }
 
 void register_styles(LAMMPS *lmp)
@@ -67,6 +68,7 @@ void register_styles(LAMMPS *lmp)
   (*lmp->modify->fix_map)["mps/open"] = &create_fix_mps_open;
   (*lmp->modify->compute_map)["mps/probe"] = &create_compute<ComputeMPSProbe>;
   (*lmp->modify->compute_map)["mps/front"] = &create_compute<ComputeMPSFront>;
+  (*lmp->modify->compute_map)["mps/force"] = &create_compute<ComputeMPSForce>;
   (*lmp->output->dump_map)["mps/h5"] = &create_dump_mps_h5;
 #else
   (*(lmp->modify->*member_of(FixMapTag()))) ["mps"] = &create_fix_mps;
@@ -74,6 +76,7 @@ void register_styles(LAMMPS *lmp)
   (*(lmp->modify->*member_of(FixMapTag()))) ["mps/open"] = &create_fix_mps_open;
   (*(lmp->modify->*member_of(ComputeMapTag())))["mps/probe"] = &create_compute<ComputeMPSProbe>;
   (*(lmp->modify->*member_of(ComputeMapTag())))["mps/front"] = &create_compute<ComputeMPSFront>;
+  (*(lmp->modify->*member_of(ComputeMapTag())))["mps/force"] = &create_compute<ComputeMPSForce>;
   // dump mps/h5 is inserted by Output::add_dump in main.cpp (LIGGGHTS has no dump map)
 #endif
 }

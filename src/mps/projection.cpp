@@ -73,6 +73,8 @@ void Projection::explicit_stage(ParticleView &p, Exchange &exchange, double dt, 
   const double *g = cfg_.gravity;
   std::vector<double> &accel = accel_;
   accel.assign(3 * p.nlocal, 0.0);
+  const std::vector<std::shared_ptr<ReactionSink>> sinks = live_sinks();
+  for (const auto &sink : sinks) sink->begin_step();
   if (cfg_.nu > 0.0 || p.viscosity) {
     // only the viscous term needs neighbours: an inviscid run skips the search
     exchange.forward({}, {p.v});
@@ -100,6 +102,7 @@ void Projection::explicit_stage(ParticleView &p, Exchange &exchange, double dt, 
       const double nu = p.viscosity ? p.viscosity[i] : cfg_.nu;
       for (int d = 0; d < 3; ++d) accel[3 * i + d] = nu * lap[d];
     }
+    if (!sinks.empty()) viscous_reactions(p, sinks);
   }
   const int dim = cfg_.dimension;
   for (int i = 0; i < p.nlocal; ++i) {
@@ -153,29 +156,145 @@ void Projection::measure_wall_depths(ParticleView &p, Exchange &exchange)
 // term (u_j^mirror - u_i) is beta (u_j - u_i), beta = 1 + d_j / d_i, where
 // d_i = min_j (r_ij - d_j) is i's distance to the line, held at or above
 // l0/4 so a particle pressed against the wall does not get an unbounded beta.
-void Projection::viscous_laplacian(const ParticleView &p, int i, double out[3]) const
+void Projection::viscous_laplacian(const ParticleView &p, int i, double out[3],
+                                   const std::function<void(int, const double *)> *pair) const
 {
-  if (!cfg_.wall_mirror) {
+  if (!cfg_.wall_mirror && !pair) {
     ops_.laplacian(list_, p.v, i, out);
     return;
   }
   double d_i = -1.0;
-  for (int k = list_.start[i]; k < list_.start[i + 1]; ++k) {
+  for (int k = list_.start[i]; k < list_.start[i + 1] && cfg_.wall_mirror; ++k) {
     const int j = list_.index[k];
     if (wall_depth_[j] < 0.0) continue;
     const double d = list_.dist[k] - wall_depth_[j];
     if (d_i < 0.0 || d < d_i) d_i = d;
   }
   d_i = std::max(d_i, 0.25 * cfg_.l0);
+  const double f = ops_.laplacian_factor();
   double s[3] = {0.0, 0.0, 0.0};
   for (int k = list_.start[i]; k < list_.start[i + 1]; ++k) {
     const int j = list_.index[k];
-    const double beta = wall_depth_[j] < 0.0 ? 1.0 : 1.0 + wall_depth_[j] / d_i;
-    const double w = beta * list_.weight[k];
-    for (int d = 0; d < 3; ++d) s[d] += (p.v[j][d] - p.v[i][d]) * w;
+    const bool mirror = cfg_.wall_mirror && wall_depth_[j] >= 0.0;
+    const double w = (mirror ? 1.0 + wall_depth_[j] / d_i : 1.0) * list_.weight[k];
+    double t[3];
+    for (int d = 0; d < 3; ++d) {
+      t[d] = (p.v[j][d] - p.v[i][d]) * w;
+      s[d] += t[d];
+    }
+    if (pair) {
+      for (int d = 0; d < 3; ++d) t[d] *= f;
+      (*pair)(j, t);
+    }
   }
-  const double f = ops_.laplacian_factor();
   for (int d = 0; d < 3; ++d) out[d] = f * s[d];
+}
+
+std::vector<std::shared_ptr<ReactionSink>> Projection::live_sinks()
+{
+  std::vector<std::shared_ptr<ReactionSink>> live;
+  if (sinks_.empty()) return live;
+  std::vector<std::weak_ptr<ReactionSink>> kept;
+  for (const auto &weak : sinks_)
+    if (auto sink = weak.lock()) {
+      live.push_back(sink);
+      kept.push_back(weak);
+    }
+  sinks_.swap(kept);
+  return live;
+}
+
+static bool wall_or_dummy(int kind) { return kind == KIND_WALL || kind == KIND_DUMMY; }
+
+static bool sees_wanted_wall(const NeighbourList &list, const int *kind, int i,
+                             const std::vector<std::shared_ptr<ReactionSink>> &sinks)
+{
+  for (int k = list.start[i]; k < list.start[i + 1]; ++k) {
+    const int j = list.index[k];
+    if (!wall_or_dummy(kind[j])) continue;
+    for (const auto &sink : sinks)
+      if (sink->wants(j)) return true;
+  }
+  return false;
+}
+
+// The reaction of j's term of i's viscous acceleration nu_i <lap u>_i (the
+// pair terms of viscous_laplacian): -m_i nu_i term, m_i = rho_i l0^dim.
+void Projection::viscous_reactions(const ParticleView &p,
+                                   const std::vector<std::shared_ptr<ReactionSink>> &sinks)
+{
+  const double volume = std::pow(cfg_.l0, cfg_.dimension);
+  double scale = 0.0;
+  const std::function<void(int, const double *)> pair = [&](int j, const double *t) {
+    if (!wall_or_dummy(p.kind[j])) return;
+    const double f[3] = {scale * t[0], scale * t[1], scale * t[2]};
+    for (const auto &sink : sinks)
+      if (sink->wants(j)) sink->add(j, ReactionSink::VISCOUS, f);
+  };
+  for (int i = 0; i < p.nlocal; ++i) {
+    if (p.kind[i] != KIND_FLUID || !sees_wanted_wall(list_, p.kind, i, sinks)) continue;
+    const double nu = p.viscosity ? p.viscosity[i] : cfg_.nu;
+    scale = -rho_of(p, i) * volume * nu;
+    double lap[3];
+    viscous_laplacian(p, i, lap, &pair);
+  }
+}
+
+// The reaction of j's term of i's pressure acceleration -<grad P>_i / rho_i:
+// m_i <grad P>_ij / rho_i = l0^dim <grad P>_ij, in the momentum-conserving
+// split of the gradient (gradient_pair_terms): the scheme's own pair terms
+// P_j - P_hat_i or P_j - P_i are not action and reaction, and their wall
+// pairs miss most of the wall's load.  DS displacements and the collision
+// model are not accelerations of the scheme and are left out.
+void Projection::pressure_reactions(const ParticleView &p, const GradientInput &in)
+{
+  const std::vector<std::shared_ptr<ReactionSink>> sinks = live_sinks();
+  if (sinks.empty()) return;
+  const double volume = std::pow(cfg_.l0, cfg_.dimension);
+  const std::function<void(int, const double *)> term = [&](int j, const double *g) {
+    if (j < 0 || !wall_or_dummy(p.kind[j])) return;   // the SPP is no particle
+    const double f[3] = {volume * g[0], volume * g[1], volume * g[2]};
+    for (const auto &sink : sinks)
+      if (sink->wants(j)) sink->add(j, ReactionSink::PRESSURE, f);
+  };
+  for (int i = 0; i < p.nlocal; ++i) {
+    if (p.kind[i] != KIND_FLUID || !sees_wanted_wall(list_, p.kind, i, sinks)) continue;
+    gradient_pair_terms(in, cfg_.scheme, i, spp_of(i), PairSplit::MOMENTUM, term);
+  }
+}
+
+void gradient_pair_terms(const GradientInput &in, const Scheme &scheme, int i,
+                         const SpacePotential &sp, PairSplit split,
+                         const std::function<void(int, const double *)> &term)
+{
+  const NeighbourList &list = *in.list;
+  const int dim = in.dimension;
+  const double p_i = in.pressure[i];
+  const double ref = scheme.taylor_gradient() ? p_i : pressure_minimum(in, i, sp.present);
+  double C[9];
+  const bool gc = scheme.gc && gc_matrix(list, in.kind, i, in.n0, dim, sp.dx,
+                                         sp.present ? sp.weight : 0.0, C);
+  auto emit = [&](int j, const double *d, double r, double w, double diff) {
+    const double f = diff * w / (r * r);
+    double g[3] = {0.0, 0.0, 0.0};
+    for (int a = 0; a < dim; ++a)
+      for (int b = 0; b < dim; ++b)
+        g[a] += (gc ? C[3 * a + b] : (a == b ? dim : 0.0)) * f * d[b] / in.n0;
+    term(j, g);
+  };
+  for (int k = list.start[i]; k < list.start[i + 1]; ++k) {
+    const int j = list.index[k];
+    if (!has_pressure(in.kind[j])) continue;
+    const double diff = scheme.cmps ? (p_i + in.pressure[j]) - (ref + in.p_min[j])
+                        : split == PairSplit::MOMENTUM ? p_i + in.pressure[j]
+                                                       : in.pressure[j] - ref;
+    emit(j, &list.dx[3 * k], list.dist[k], list.weight[k], diff);
+  }
+  if (sp.present) {
+    const double diff = scheme.cmps ? p_i - (ref + std::min(0.0, p_i))
+                        : split == PairSplit::MOMENTUM ? p_i : -ref;
+    emit(-1, sp.dx, sp.dist, sp.weight, diff);
+  }
 }
 
 // Collision model of practical MPS codes (Koshizuka's MPS; Lee et al. 2011,
@@ -420,6 +539,7 @@ void Projection::correct(ParticleView &p, Exchange &exchange, double dt, StepRep
     exchange.forward({p_min_.data()}, {});
     in.p_min = p_min_.data();
   }
+  pressure_reactions(p, in);
   clear_shift(p.nall);
   if (cfg_.stabiliser_stats) {
     stats_.pressure.assign(nlocal, 0.0);

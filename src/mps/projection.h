@@ -5,6 +5,7 @@
 #pragma once
 
 #include <mpi.h>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -128,6 +129,36 @@ struct StabiliserStats {
   std::vector<double> artificial;
 };
 
+// The force the fluid exerts on wall and dummy particles, pair by pair
+// (compute mps/force): for each local fluid particle i and each wall or
+// dummy neighbour j a sink wants, the reaction -m_i a_ij of j's term in i's
+// viscous acceleration (explicit stage) and pressure acceleration (the
+// scheme's gradient, correction), m_i = rho_i l0^dim.  The pair is handed
+// over on the rank that owns i, so a sum over all ranks counts each pair
+// once, whether j is local there or a ghost.  No sink: nothing is computed.
+class ReactionSink {
+ public:
+  enum Part { PRESSURE = 0, VISCOUS = 1 };
+  virtual ~ReactionSink() = default;
+  virtual void begin_step() = 0;        // a new MPS step starts (explicit stage), on all ranks
+  virtual bool wants(int j) const = 0;  // local+ghost index of a wall or dummy particle
+  virtual void add(int j, Part part, const double f[3]) = 0;
+};
+
+// j's term of the scheme's <grad P>_i (scheme_gradient, SCHEMES.md 1.3, 2.1,
+// 2.6, 4.1): term(j, g) for every pressure neighbour, j = -1 for the SPP.
+// SCHEME: the scheme's own pair terms, M_i (P_j - P_ref,i) r_ij w / r^2 with
+// M_i = C_i / n0 or d / n0; they sum to scheme_gradient's result.
+// MOMENTUM: the same gradient split as M_i sum_j (P_i + P_j) r_ij w / r^2
+// minus the self term (P_i + P_ref,i) M_i sum_j r_ij w / r^2 (zero in a full
+// support), whose pair terms are antisymmetric for M_i = M_j: the pair force
+// of doc/compute_mps_force.rst.  CMPS's pair terms are antisymmetric already
+// and are the same in both.
+enum class PairSplit { SCHEME, MOMENTUM };
+void gradient_pair_terms(const GradientInput &in, const Scheme &scheme, int i,
+                         const SpacePotential &sp, PairSplit split,
+                         const std::function<void(int, const double *)> &term);
+
 // Copies fields of local particles to their ghost images.
 class Exchange {
  public:
@@ -184,6 +215,14 @@ class Projection {
   const StabiliserStats &stabiliser_stats() const { return stats_; }
   // the next projection counts the wall particles that lost their support
   void request_support_check() { support_check_ = true; }
+  // observers of the wall reactions (compute mps/force); they do not change
+  // the step, hence const.  Held weakly: an expired sink is dropped.
+  void add_reaction_sink(const std::shared_ptr<ReactionSink> &sink) const
+  {
+    for (const auto &weak : sinks_)
+      if (weak.lock() == sink) return;
+    sinks_.push_back(sink);
+  }
 
   // u* = u + dt (g + nu lap u),  x* = x + dt u*  for local fluid particles.
   // same_atoms: the host has not rebuilt its neighbour lists (no migration,
@@ -220,7 +259,12 @@ class Projection {
   void dummy_pressures(ParticleView &p, Exchange &exchange);
   void remove_mean_pressure(const ParticleView &p);
   void measure_wall_depths(ParticleView &p, Exchange &exchange);
-  void viscous_laplacian(const ParticleView &p, int i, double out[3]) const;
+  // pair: receives j and j's term of the result (for the wall reactions)
+  void viscous_laplacian(const ParticleView &p, int i, double out[3],
+                         const std::function<void(int, const double *)> *pair = nullptr) const;
+  std::vector<std::shared_ptr<ReactionSink>> live_sinks();
+  void viscous_reactions(const ParticleView &p, const std::vector<std::shared_ptr<ReactionSink>> &sinks);
+  void pressure_reactions(const ParticleView &p, const GradientInput &in);
 
   FluidConfig cfg_;
   MPI_Comm world_;
@@ -258,6 +302,7 @@ class Projection {
   SolidAccelerations solid_;
   StabiliserStats stats_;
   std::vector<double> collision_accel_;   // |collision dv| / dt per local particle (stats only)
+  mutable std::vector<std::weak_ptr<ReactionSink>> sinks_;
   SparseRows rows_;
   std::vector<double> solution_;
   PhaseTimes times_;

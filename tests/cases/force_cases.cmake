@@ -1,0 +1,16 @@
+# compute mps/force (doc/compute_mps_force.rst): a hydrostatic tank's bottom
+# carries the water's weight and its sides cancel (both hosts; standard MPS and
+# the SPP model), 1 vs 2 ranks, the error messages.
+foreach(host lammps liggghts)
+  add_test(NAME force_tank_${host}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/force/check.py tank ${host} MPS)
+  add_test(NAME force_tank_spp_${host}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/force/check.py tank ${host}
+                   MPS-HS-HL-ECS-GC-DS-SPP)
+  add_test(NAME force_ranks_${host}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/force/check.py ranks ${host})
+  set_tests_properties(force_tank_${host} force_tank_spp_${host} force_ranks_${host} PROPERTIES
+    ENVIRONMENT "MPSDEM_BUILD=${CMAKE_BINARY_DIR}" TIMEOUT 300)
+endforeach()
+add_test(NAME force_errors COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/force/check.py errors)
+set_tests_properties(force_errors PROPERTIES ENVIRONMENT "MPSDEM_BUILD=${CMAKE_BINARY_DIR}" TIMEOUT 300)
