@@ -14,3 +14,7 @@ foreach(host lammps liggghts)
 endforeach()
 add_test(NAME force_errors COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/force/check.py errors)
 set_tests_properties(force_errors PROPERTIES ENVIRONMENT "MPSDEM_BUILD=${CMAKE_BINARY_DIR}" TIMEOUT 300)
+# examples/karman's quick variant (0.5 s) through tools/validate: the force
+# on the cylinder is written and read, the void count is taken
+add_test(NAME karman_validate_quick COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/validate karman --quick)
+set_tests_properties(karman_validate_quick PROPERTIES ENVIRONMENT "MPSDEM_BUILD=${CMAKE_BINARY_DIR}" TIMEOUT 600)
