@@ -34,7 +34,7 @@ FORMAT = "%d %.16g %.16g %.16g %.16g %.16g %.16g %.16g"
 def run(host, work, geometry, np, steps):
     folder = os.path.join(work, f"{geometry}-{np}")
     variables = {"geometry": geometry, "flow": "shear" if geometry == "periodic" else "none",
-                 "n": N, "steps": steps, "thermo_every": 1,
+                 "n": N, "steps": steps, "thermo_every": 1, "dump_format": "include format.in",
                  "potentials": os.path.join(HERE, "..", "..", "potentials")}
     files = [f for f in os.listdir(HERE) if f.startswith(("in.", "box.", "walls.", "flow.", "fix."))]
     R.run_in_folder(host, HERE, files, folder, variables, "in.closed", FORMAT, np=np)
