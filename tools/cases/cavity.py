@@ -103,6 +103,8 @@ def metrics(rundir, variables, log):
     if not cols:
         return m
     m["t"] = step * m["dt"]
+    if m["t"] < float(variables["t_end"]) - m["dt"]:
+        return m   # the run stopped early: its last snapshot is the initial one
     pu, pv = profiles(cols, reynolds, l0)
     m["u_centreline_l2"] = l2(pu)
     m["v_centreline_l2"] = l2(pv)

@@ -59,6 +59,8 @@ def metrics(rundir, variables, log):
     if not cols:
         return m
     m["t"] = step * m["dt"]
+    if m["t"] < float(variables["t_end"]) - m["dt"]:
+        return m   # the run stopped early: its last snapshot is the initial one
     y, u = row_means(cols["y"], cols["vx"], l0)
     y, u = np.array(y), np.array(u)
     exact = 4.0 * U * y * (H - y) / H ** 2
