@@ -454,3 +454,21 @@ def mean_sinking_speed(rows, dt, t0, t1):
     pick = lambda t: min(rows, key=lambda r: abs(r[0] * dt - t))
     a, b = pick(t0), pick(t1)
     return (a[2] - b[2]) / ((b[0] - a[0]) * dt)
+
+
+def final_snapshot(rundir, log, m, t_end):
+    """The state of a closed-flow run (channel, cavity): m gets "error" (the
+    log's first ERROR), "max_surface" (column 2 of series.dat, the free-surface
+    count) and "t" (of final.txt's last snapshot, m["dt"] per step).  Returns
+    that snapshot's columns when the run reached t_end, else None (a run
+    that stopped early leaves only its initial snapshot)."""
+    m["error"] = first_error(log)
+    series = read_ave_time(os.path.join(rundir, "series.dat")) \
+        if os.path.exists(os.path.join(rundir, "series.dat")) else []
+    if series:
+        m["max_surface"] = max(r[2] for r in series)
+    step, cols = read_last_dump(os.path.join(rundir, "final.txt"))
+    if not cols:
+        return None
+    m["t"] = step * m["dt"]
+    return cols if m["t"] >= float(t_end) - m["dt"] else None

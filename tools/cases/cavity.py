@@ -23,7 +23,7 @@ Metrics (at t_end, when the flow is steady: Re = 100 by t U / L = 30):
 import os
 
 import mpsdem_run as R
-from square_patch import error_step, log_dt
+from square_patch import log_dt
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REFERENCE = os.path.join(HERE, "..", "..", "examples", "cavity", "reference")
@@ -94,17 +94,9 @@ def metrics(rundir, variables, log):
     l0 = L / res
     m = {"reynolds": reynolds, "res": res, "l0": l0, "dt": log_dt(log, variables),
          "scheme": variables.get("scheme")}
-    err, _ = error_step(log)
-    m["error"] = err
-    series = R.read_ave_time(os.path.join(rundir, "series.dat"))
-    if series:
-        m["max_surface"] = max(r[2] for r in series)
-    step, cols = R.read_last_dump(os.path.join(rundir, "final.txt"))
-    if not cols:
+    cols = R.final_snapshot(rundir, log, m, variables["t_end"])
+    if cols is None:
         return m
-    m["t"] = step * m["dt"]
-    if m["t"] < float(variables["t_end"]) - m["dt"]:
-        return m   # the run stopped early: its last snapshot is the initial one
     pu, pv = profiles(cols, reynolds, l0)
     m["u_centreline_l2"] = l2(pu)
     m["v_centreline_l2"] = l2(pv)

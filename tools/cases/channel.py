@@ -24,7 +24,7 @@ exp(-pi^2 nu t / H^2), by e^-10 at t = 1 s):
 import os
 
 import mpsdem_run as R
-from square_patch import error_step, log_dt
+from square_patch import log_dt
 
 H = 0.01
 U = 0.01
@@ -50,17 +50,9 @@ def metrics(rundir, variables, log):
     rows = int(variables["rows"])
     l0 = H / rows
     m = {"rows": rows, "l0": l0, "dt": log_dt(log, variables), "scheme": variables.get("scheme")}
-    err, _ = error_step(log)
-    m["error"] = err
-    series = R.read_ave_time(os.path.join(rundir, "series.dat"))
-    if series:
-        m["max_surface"] = max(r[2] for r in series)
-    step, cols = R.read_last_dump(os.path.join(rundir, "final.txt"))
-    if not cols:
+    cols = R.final_snapshot(rundir, log, m, variables["t_end"])
+    if cols is None:
         return m
-    m["t"] = step * m["dt"]
-    if m["t"] < float(variables["t_end"]) - m["dt"]:
-        return m   # the run stopped early: its last snapshot is the initial one
     y, u = row_means(cols["y"], cols["vx"], l0)
     y, u = np.array(y), np.array(u)
     exact = 4.0 * U * y * (H - y) / H ** 2
