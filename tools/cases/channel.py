@@ -21,7 +21,6 @@ exp(-pi^2 nu t / H^2), by e^-10 at t = 1 s):
   max_surface      the most particles flagged free surface in any step (an
                    enclosed flow has none)
 """
-import os
 
 import mpsdem_run as R
 from square_patch import log_dt
