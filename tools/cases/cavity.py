@@ -14,7 +14,9 @@ Metrics (at t_end, when the flow is steady: Re = 100 by t U / L = 30):
                    (Table II)
   The MPS velocity at a point is the average over the fluid particles within
   1.5 l0 weighted by 1 - r / 1.5 l0 (a particle field has no nodes on the
-  line).
+  line), and the profiles are the mean of the eleven snapshots written every
+  t_avg / 10 over the last t_avg = 5 L / U (profiles.txt; an instant is noisy: at 100 across one
+  snapshot's v error is 0.27 where the 50-across run's is 0.12).
   u_min            the lowest u / U on the vertical centreline (Ghia: -0.21090
                    at Re = 100, -0.38289 at Re = 1000), v_max and v_min likewise
   max_surface      particles flagged free surface (the input says free_surface
@@ -64,12 +66,16 @@ def sample(cols, points, l0, component):
     return values
 
 
-def profiles(cols, reynolds, l0):
-    """(y, u_mps, u_ghia) on x = L/2 and (x, v_mps, v_ghia) on y = L/2."""
+def profiles(snapshots, reynolds, l0):
+    """(y, u_mps, u_ghia) on x = L/2 and (x, v_mps, v_ghia) on y = L/2, the
+    MPS values averaged over the snapshots (lists of columns)."""
     ru = reference("ghia1982_u_vertical.csv", reynolds)
     rv = reference("ghia1982_v_horizontal.csv", reynolds)
-    u = sample(cols, [(0.5 * L, yy * L) for yy, _ in ru], l0, "vx")
-    v = sample(cols, [(xx * L, 0.5 * L) for xx, _ in rv], l0, "vy")
+    n = len(snapshots)
+    u = [sum(vals) / n for vals in zip(*(sample(c, [(0.5 * L, yy * L) for yy, _ in ru], l0, "vx")
+                                         for c in snapshots))]
+    v = [sum(vals) / n for vals in zip(*(sample(c, [(xx * L, 0.5 * L) for xx, _ in rv], l0, "vy")
+                                         for c in snapshots))]
     return ([(yy, a / U, b) for (yy, b), a in zip(ru, u)],
             [(xx, a / U, b) for (xx, b), a in zip(rv, v)])
 
@@ -80,12 +86,29 @@ def l2(rows):
     return (num / den) ** 0.5
 
 
+def averaged_snapshots(rundir, log, m, variables):
+    """The snapshots of profiles.txt when the run reached t_end, else [] (m
+    gets error, max_surface and t as for any closed-flow run)."""
+    m["error"] = R.first_error(log)
+    series = R.read_ave_time(os.path.join(rundir, "series.dat")) \
+        if os.path.exists(os.path.join(rundir, "series.dat")) else []
+    if series:
+        m["max_surface"] = max(r[2] for r in series)
+    snaps = R.read_dump_steps(os.path.join(rundir, "profiles.txt"))
+    if not snaps:
+        return []
+    m["t"] = snaps[-1][0] * m["dt"]
+    if m["t"] < float(variables["t_end"]) - m["dt"]:
+        return []
+    return [cols for _, cols in snaps]
+
+
 def variables(quick):
-    # quick: 20 across, to t U / L = 8 (the primary vortex has formed; the
-    # profiles are not yet steady, so the quick run checks only that the
-    # closed flow runs and approaches Ghia's profiles)
+    # quick: 20 across, to t U / L = 8, averaged over the last 2 (the primary
+    # vortex has formed; the profiles are not yet steady, so the quick run
+    # checks only that the closed flow runs and approaches Ghia's profiles)
     return {"reynolds": 100, "res": 20 if quick else 50, "t_end": 8.0 if quick else 30.0,
-            "cfl": 0.2, "default_scheme": "MPS-GC-DS"}
+            "t_avg": 2.0 if quick else 5.0, "cfl": 0.2, "default_scheme": "MPS-GC-DS"}
 
 
 def metrics(rundir, variables, log):
@@ -94,10 +117,11 @@ def metrics(rundir, variables, log):
     l0 = L / res
     m = {"reynolds": reynolds, "res": res, "l0": l0, "dt": log_dt(log, variables),
          "scheme": variables.get("scheme")}
-    cols = R.final_snapshot(rundir, log, m, variables["t_end"])
-    if cols is None:
+    snaps = averaged_snapshots(rundir, log, m, variables)
+    if not snaps:
         return m
-    pu, pv = profiles(cols, reynolds, l0)
+    m["snapshots_averaged"] = len(snaps)
+    pu, pv = profiles(snaps, reynolds, l0)
     m["u_centreline_l2"] = l2(pu)
     m["v_centreline_l2"] = l2(pv)
     m["u_min"] = min(a for _, a, _ in pu)
