@@ -98,7 +98,8 @@ def averaged_snapshots(rundir, log, m, variables):
     if not snaps:
         return []
     m["t"] = snaps[-1][0] * m["dt"]
-    if m["t"] < float(variables["t_end"]) - m["dt"]:
+    # the last snapshot falls within one interval t_avg / 10 of t_end
+    if m["t"] < float(variables["t_end"]) - 0.1 * float(variables.get("t_avg", 5.0)) - m["dt"]:
         return []
     return [cols for _, cols in snaps]
 
