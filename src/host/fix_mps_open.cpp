@@ -11,6 +11,10 @@
 #include <cmath>
 
 #include "atom_vec.h"
+#if !defined(MPSDEM_HOST_LIGGGHTS)
+#include "dump.h"
+#include "output.h"
+#endif
 
 #include "host/fix_mps.h"
 #include "host/keywords.h"
@@ -25,6 +29,17 @@ enum { VEC_CREATED, VEC_DELETED, VEC_SPEED_IN, VEC_SPEED_OUT, VEC_N_IN, VEC_N_OU
 constexpr int SEED_VALUES = 8;
 constexpr double LAYER_TOL = 0.01;   // in l0: how far a buffer particle may sit off its layer
 constexpr int RESTART_VALUES = 5;
+
+#if !defined(MPSDEM_HOST_LIGGGHTS)
+// A dump sorted by id that LAMMPS set up while the ids were 1..N places atom
+// id k at row k - idlo (Dump::sort, reorderflag) whenever the count is N
+// again; with atoms created and deleted since, ids run past N and that write
+// lands outside its array.  Clearing the flag makes it sort, as LAMMPS does
+// for fix gcmc.  (LIGGGHTS's dump always sorts.)
+struct DumpSortById : public LAMMPS_NS::Dump {
+  static void no_reorder(LAMMPS_NS::Dump *dump) { dump->*(&DumpSortById::reorderflag) = 0; }
+};
+#endif
 }  // namespace
 
 FixMPSOpen::FixMPSOpen(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
@@ -476,6 +491,9 @@ long FixMPSOpen::delete_outflow()
 
 void FixMPSOpen::atoms_changed()
 {
+#if !defined(MPSDEM_HOST_LIGGGHTS)
+  for (int k = 0; k < output->ndump; ++k) DumpSortById::no_reorder(output->dump[k]);
+#endif
   long long mine = atom->nlocal, total = 0;
   MPI_Allreduce(&mine, &total, 1, MPI_LONG_LONG, MPI_SUM, world);
   atom->natoms = total;

@@ -19,3 +19,12 @@ add_test(NAME open_karman_quick_liggghts_np2
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/open/check.py karman liggghts 2)
 set_tests_properties(open_karman_quick_liggghts_np2 PROPERTIES
   ENVIRONMENT "MPSDEM_BUILD=${CMAKE_BINARY_DIR}" TIMEOUT 600)
+# a dump sorted by id set up while the ids were 1..N and written when the
+# count is back at N after creations and deletions (LAMMPS reordered in place
+# and wrote past its array; LIGGGHTS for symmetry)
+foreach(host lammps liggghts)
+  add_test(NAME open_dump_sort_${host}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/open/check.py dump_sort ${host})
+  set_tests_properties(open_dump_sort_${host} PROPERTIES
+    ENVIRONMENT "MPSDEM_BUILD=${CMAKE_BINARY_DIR}" TIMEOUT 600)
+endforeach()

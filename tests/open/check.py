@@ -7,6 +7,10 @@ xhi, walls top and bottom, no gravity.
   check.py karman HOST NP  examples/karman's quick variant (the start-up):
                            it runs, the count stays within 2 N_cross + 1 %,
                            eq. 5.3.2 holds
+  check.py dump_sort HOST  a `dump custom` sorted by id, set up while the ids
+                           were 1..N, written when the count is N again after
+                           atoms were created and deleted: the snapshot holds
+                           every atom once in id order, the run exits cleanly
 
 What a run must show (N_cross = 20 particles per lattice layer across the
 channel, N_fluid = 1140 at the start):
@@ -203,12 +207,77 @@ def karman(host, np):
     return worst <= bound and flux < 1e-9 and made == 3 * n_cross
 
 
+# in.channel's last lines, replaced by the dump_sort script
+TAIL = ("dump        final all custom ${steps} ${out} id type x y vx vy\n"
+        "dump_modify final sort id\n"
+        "run         ${steps}\n")
+# LAMMPS's dump sort by id reorders in place, without sorting, when the ids
+# were consecutive at the run's start and the count matches again; created
+# and deleted atoms break that assumption (it wrote past its index array).
+# `run pre no` keeps the dump as set up at the start; the loop stops at the
+# first check where the count is back at its start.
+DUMP_SORT_TAIL = """variable    nnow equal count(all)
+variable    n0 equal ${nnow}
+dump        sorted all custom 100000000 sorted.txt id type x y
+dump_modify sorted sort id
+run         300
+label       again
+variable    k loop 200
+run         10 pre no post no
+if          "${nnow} == ${n0}" then "jump SELF hit"
+next        k
+jump        SELF again
+label       hit
+print       "DUMP_SORT step ${stepnow} count ${nnow} start ${n0}"
+dump_modify sorted every 1
+run         0 pre no post no
+write_dump  all custom plain.txt id type x y
+"""
+
+
+def dump_sort(host):
+    source = open(os.path.join(HERE, "in.channel")).read()
+    assert TAIL in source, "in.channel's dump and run lines changed; update TAIL"
+    text = source.replace(TAIL, "variable    stepnow equal step\n" + DUMP_SORT_TAIL)
+    with tempfile.TemporaryDirectory() as work:
+        infile = os.path.join(work, "in.dump_sort")
+        with open(infile, "w") as f:
+            f.write(text)
+        rc, out, folder = run(host, 1, work, {"steps": 300}, infile)
+        bad = [w for w in ("invalid pointer", "double free", "corrupted", "Segmentation",
+                           "AddressSanitizer") if w in out]
+        hit = [line for line in out.splitlines() if line.startswith("DUMP_SORT")]
+        print(f"{host}: exit {rc}, {hit[-1] if hit else 'the count never came back to its start'}"
+              f"{'; ' + ', '.join(bad) if bad else ''}")
+        if rc != 0 or bad or not hit:
+            print(out[-3000:])
+            return False
+        words = hit[-1].split()
+        step, count, start = int(words[2]), int(words[4]), int(words[6])
+        snaps = []
+        for name in ("sorted.txt", "plain.txt"):
+            path = os.path.join(folder, name)
+            snaps.append(R.read_last_dump(path) if os.path.exists(path) else (None, {"id": []}))
+        (s_step, s_cols), (p_step, p_cols) = snaps
+        ids = [int(v) for v in s_cols.get("id", [])]
+        plain = sorted(int(v) for v in p_cols.get("id", []))
+        created = max(plain) > start if plain else False
+        ordered = ids == plain
+        print(f"{host}: sorted snapshot at step {s_step} (check at {step}): {len(ids)} atoms, "
+              f"{len(set(ids))} distinct ids, the same ids in order as the unsorted one: {ordered}; "
+              f"largest id {max(plain) if plain else 0} (ids created since the start: {created})")
+        return (count == start and s_step == step and p_step == step and ordered and created
+                and len(ids) == start)
+
+
 def main():
     args = sys.argv[1:]
     if args[:1] == ["channel"] and len(args) == 2 and args[1] in ("lammps", "liggghts"):
         ok = channel(args[1])
     elif args[:1] == ["karman"] and len(args) == 3 and args[1] in ("lammps", "liggghts"):
         ok = karman(args[1], int(args[2]))
+    elif args[:1] == ["dump_sort"] and len(args) == 2 and args[1] in ("lammps", "liggghts"):
+        ok = dump_sort(args[1])
     elif args == ["errors"]:
         ok = errors()
     else:
