@@ -374,12 +374,19 @@ void FixMPSOpen::end_of_step()
 }
 
 // Eq. 5.3.2 on the fluid of the outflow zone, after fix mps moved it: one
-// shift of the normal velocity (and of the displacement it made) for all.
+// shift of the normal velocity for all, which carries them over the next
+// step.  The step's displacement is left alone: shifting it too moved the
+// zone against the fluid just upstream of it, a jump of shift dt per step at
+// the zone's edge.  The shift is mostly negative there (the particles at the
+// face, with the cut support that makes them the P = 0 surface, are pushed
+// out by the drop to it), so in examples/karman the fluid piled up at the
+// edge (n/n0 = 1.03 at t = 0.25 s, 1.36 at 0.68 s), the PPE raised the
+// pressure of the whole channel (to 460 Pa), the drop at the face grew and
+// the face particles passed the Courant limit at t = 0.68 s.
 void FixMPSOpen::outlet_condition()
 {
-  const double dt_mps = fluid_->every() * update->dt;
   const double U = has_in_ ? inflow_speed(elapsed_) : 0.0;
-  double **x = atom->x, **v = atom->v;
+  double **v = atom->v;
   const double outward = -out_.inward();
   double local[3] = {0.0, 0.0, 0.0}, sums[3];   // n_in, n_out, sum_out
   for (int i = 0; i < atom->nlocal; ++i) {
@@ -396,11 +403,8 @@ void FixMPSOpen::outlet_condition()
   if (has_in_) shift = mps::outlet_shift(sum_in_, lattice_.length(), sums[2], n_out_, out_length_);
   sum_out_ = sums[2] + shift * n_out_;
   if (shift != 0.0)
-    for (int i = 0; i < atom->nlocal; ++i) {
-      if (!in_outflow(i)) continue;
-      v[i][out_.dim] += shift * outward;
-      x[i][out_.dim] += shift * outward * dt_mps;
-    }
+    for (int i = 0; i < atom->nlocal; ++i)
+      if (in_outflow(i)) v[i][out_.dim] += shift * outward;
   if (has_in_ && !warned_empty_ && 2 * n_out_ < n_out_start_ && comm->me == 0) {
     warned_empty_ = true;
     error->warning(FLERR, format("fix mps/open: the outflow zone holds %ld fluid particles, less "

@@ -7,6 +7,10 @@ xhi, walls top and bottom, no gravity.
   check.py karman HOST NP  examples/karman's quick variant (the start-up):
                            it runs, the count stays within 2 N_cross + 1 %,
                            eq. 5.3.2 holds
+  check.py karman_outlet HOST NP  the same input to t = 1 s, past the start-up
+                           where the outflow zone used to blow up (t = 0.68 s):
+                           it runs, the particles at the outlet stay slow and
+                           the pressure stays at the flow's scale
   check.py dump_sort HOST  a `dump custom` sorted by id, set up while the ids
                            were 1..N, written when the count is N again after
                            atoms were created and deleted: the snapshot holds
@@ -270,12 +274,47 @@ def dump_sort(host):
                 and len(ids) == start)
 
 
+def karman_outlet(host, np):
+    infile = os.path.join(HERE, "..", "..", "examples", "karman", "in.karman")
+    potentials = os.path.join(HERE, "..", "..", "potentials")
+    U, t_end, dt = 0.04, 1.0, 0.0025
+    with tempfile.TemporaryDirectory() as work:
+        rc, text, folder = run(host, np, work, {"t_end": t_end, "potentials": potentials}, infile)
+        if rc != 0:
+            print(text[-3000:])
+            print(f"FAIL: karman to t = {t_end} s on {host}, {np} rank(s) did not run "
+                  f"({R.first_error(text)})")
+            return False
+        step, cols = R.read_last_dump(os.path.join(folder, "final.txt"))
+        rows = [[float(v) for v in line.split()] for line in open(os.path.join(folder, "wake.dat"))
+                if not line.startswith("#") and line.strip()]
+    fluid = [k for k, t in enumerate(cols["type"]) if t == 1]
+    speed = [(cols["vx"][k] ** 2 + cols["vy"][k] ** 2) ** 0.5 for k in fluid]
+    outlet = [speed[n] for n, k in enumerate(fluid) if cols["x"][k] > 0.44]
+    pressure = [cols["f_water[1]"][k] for k in fluid]
+    mean_p = sum(pressure) / len(pressure)
+    n0 = rows[0][2]
+    worst = max(abs(r[2] - n0) for r in rows)
+    bound = 2 * 80 + 0.01 * 11660
+    # the ramp's acceleration needs rho (U / t_ramp) L = 36 Pa across the
+    # channel, the flow after it about rho U^2 / 2 = 0.8 Pa; the zone that
+    # piled up raised it to 460 Pa by t = 0.68 s
+    print(f"karman {host} np{np} to step {step}: fastest fluid particle {max(speed):.3f} m/s, at "
+          f"the outlet (x > 0.44 m) {max(outlet):.3f} m/s (limit 3 U = {3 * U:.2f}); mean fluid "
+          f"pressure {mean_p:.1f} Pa (limit 50); count {n0:.0f}, largest departure {worst:.0f} "
+          f"(bound {bound:.0f})")
+    return (step == round(t_end / dt) and max(speed) < 3 * U and max(outlet) < 3 * U
+            and abs(mean_p) < 50.0 and worst <= bound)
+
+
 def main():
     args = sys.argv[1:]
     if args[:1] == ["channel"] and len(args) == 2 and args[1] in ("lammps", "liggghts"):
         ok = channel(args[1])
     elif args[:1] == ["karman"] and len(args) == 3 and args[1] in ("lammps", "liggghts"):
         ok = karman(args[1], int(args[2]))
+    elif args[:1] == ["karman_outlet"] and len(args) == 3 and args[1] in ("lammps", "liggghts"):
+        ok = karman_outlet(args[1], int(args[2]))
     elif args[:1] == ["dump_sort"] and len(args) == 2 and args[1] in ("lammps", "liggghts"):
         ok = dump_sort(args[1])
     elif args == ["errors"]:
