@@ -30,7 +30,11 @@ foreach(host lammps liggghts)
 endforeach()
 # examples/karman past its start-up, to t = 1 s: the outflow zone used to
 # pile the fluid up and stop the run at t = 0.68 s (doc/fix_mps_open.rst)
-add_test(NAME open_karman_outlet_lammps
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/open/check.py karman_outlet lammps 1)
-set_tests_properties(open_karman_outlet_lammps PROPERTIES
-  ENVIRONMENT "MPSDEM_BUILD=${CMAKE_BINARY_DIR}" TIMEOUT 900)
+foreach(run "lammps;1" "liggghts;2")
+  list(GET run 0 host)
+  list(GET run 1 np)
+  add_test(NAME open_karman_outlet_${host}_np${np}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/open/check.py karman_outlet ${host} ${np})
+  set_tests_properties(open_karman_outlet_${host}_np${np} PROPERTIES
+    ENVIRONMENT "MPSDEM_BUILD=${CMAKE_BINARY_DIR}" TIMEOUT 900)
+endforeach()
