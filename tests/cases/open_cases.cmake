@@ -12,6 +12,14 @@ foreach(host lammps liggghts)
   set_tests_properties(open_channel_${host} PROPERTIES
     ENVIRONMENT "MPSDEM_BUILD=${CMAKE_BINARY_DIR}" TIMEOUT 900)
 endforeach()
+# the same channel with the default scheme, standard MPS (it broke up at
+# step 296 before the outlet moved only velocities)
+foreach(host lammps liggghts)
+  add_test(NAME open_channel_default_scheme_${host}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/open/check.py channel ${host} MPS)
+  set_tests_properties(open_channel_default_scheme_${host} PROPERTIES
+    ENVIRONMENT "MPSDEM_BUILD=${CMAKE_BINARY_DIR}" TIMEOUT 900)
+endforeach()
 add_test(NAME open_errors COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/open/check.py errors)
 set_tests_properties(open_errors PROPERTIES ENVIRONMENT "MPSDEM_BUILD=${CMAKE_BINARY_DIR}" TIMEOUT 300)
 # examples/karman's quick variant (the start-up, 0.5 s): LIGGGHTS on 2 ranks

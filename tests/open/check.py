@@ -2,7 +2,8 @@
 """fix mps/open on a uniform channel (in.channel): inflow at xlo, outflow at
 xhi, walls top and bottom, no gravity.
 
-  check.py channel HOST    runs on 1 and 2 ranks; each run, then 1 against 2
+  check.py channel HOST [SCHEME]   runs on 1 and 2 ranks (the input's scheme, or
+                           SCHEME: MPS checks the default scheme); each run, then 1 against 2
   check.py errors          bad input stops with a message naming the fix
   check.py karman HOST NP  examples/karman's quick variant (the start-up):
                            it runs, the count stays within 2 N_cross + 1 %,
@@ -108,12 +109,12 @@ def judge_run(label, folder):
     return ok, rows, mean
 
 
-def channel(host):
+def channel(host, scheme=None):
     results = {}
     ok = True
     with tempfile.TemporaryDirectory() as work:
         for np in (1, 2):
-            rc, text, folder = run(host, np, work)
+            rc, text, folder = run(host, np, work, {"scheme": scheme} if scheme else None)
             if rc != 0:
                 print(text[-3000:])
                 print(f"FAIL: {host} on {np} rank(s) did not run ({R.first_error(text)})")
@@ -309,8 +310,8 @@ def karman_outlet(host, np):
 
 def main():
     args = sys.argv[1:]
-    if args[:1] == ["channel"] and len(args) == 2 and args[1] in ("lammps", "liggghts"):
-        ok = channel(args[1])
+    if args[:1] == ["channel"] and len(args) in (2, 3) and args[1] in ("lammps", "liggghts"):
+        ok = channel(args[1], args[2] if len(args) == 3 else None)
     elif args[:1] == ["karman"] and len(args) == 3 and args[1] in ("lammps", "liggghts"):
         ok = karman(args[1], int(args[2]))
     elif args[:1] == ["karman_outlet"] and len(args) == 3 and args[1] in ("lammps", "liggghts"):
