@@ -6,18 +6,14 @@ add_executable(test_open_boundary ${CMAKE_CURRENT_SOURCE_DIR}/open/test_open_bou
 target_link_libraries(test_open_boundary PRIVATE mpsdem_numerics GTest::gtest)
 add_test(NAME open_boundary_numerics COMMAND test_open_boundary)
 set_tests_properties(open_boundary_numerics PROPERTIES TIMEOUT 60)
+# the channel with the input's scheme, and with the default scheme, standard
+# MPS (it broke up at step 296 before the outlet moved only velocities)
 foreach(host lammps liggghts)
   add_test(NAME open_channel_${host}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/open/check.py channel ${host})
-  set_tests_properties(open_channel_${host} PROPERTIES
-    ENVIRONMENT "MPSDEM_BUILD=${CMAKE_BINARY_DIR}" TIMEOUT 900)
-endforeach()
-# the same channel with the default scheme, standard MPS (it broke up at
-# step 296 before the outlet moved only velocities)
-foreach(host lammps liggghts)
   add_test(NAME open_channel_default_scheme_${host}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/open/check.py channel ${host} MPS)
-  set_tests_properties(open_channel_default_scheme_${host} PROPERTIES
+  set_tests_properties(open_channel_${host} open_channel_default_scheme_${host} PROPERTIES
     ENVIRONMENT "MPSDEM_BUILD=${CMAKE_BINARY_DIR}" TIMEOUT 900)
 endforeach()
 add_test(NAME open_errors COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/open/check.py errors)
