@@ -115,6 +115,8 @@ void Projection::explicit_stage(ParticleView &p, Exchange &exchange, double dt, 
   clock.lap(PhaseTimes::EXPLICIT);
 }
 
+static bool wall_or_dummy(int kind) { return kind == KIND_WALL || kind == KIND_DUMMY; }
+
 // The distance of each wall and dummy particle to the wall line, which lies
 // l0/2 beyond the wall's surface row (doc/theory.md, "where the wall is"):
 // a particle with fewer than 2 dim wall or dummy neighbours within 1.1 l0
@@ -124,7 +126,7 @@ void Projection::explicit_stage(ParticleView &p, Exchange &exchange, double dt, 
 void Projection::measure_wall_depths(ParticleView &p, Exchange &exchange)
 {
   const double l0 = cfg_.l0;
-  auto is_wall = [&](int j) { return p.kind[j] == KIND_WALL || p.kind[j] == KIND_DUMMY; };
+  auto is_wall = [&](int j) { return wall_or_dummy(p.kind[j]); };
   wall_exposed_.assign(p.nall, 0.0);
   wall_depth_.assign(p.nall, -1.0);
   for (int i = 0; i < p.nlocal; ++i) {
@@ -204,8 +206,6 @@ std::vector<std::shared_ptr<ReactionSink>> Projection::live_sinks()
   return live;
 }
 
-static bool wall_or_dummy(int kind) { return kind == KIND_WALL || kind == KIND_DUMMY; }
-
 static bool sees_wanted_wall(const NeighbourList &list, const int *kind, int i,
                              const std::vector<std::shared_ptr<ReactionSink>> &sinks)
 {
@@ -259,18 +259,19 @@ void Projection::pressure_reactions(const ParticleView &p, const GradientInput &
   };
   for (int i = 0; i < p.nlocal; ++i) {
     if (p.kind[i] != KIND_FLUID || !sees_wanted_wall(list_, p.kind, i, sinks)) continue;
-    gradient_pair_terms(in, cfg_.scheme, i, spp_of(i), PairSplit::MOMENTUM, term);
+    gradient_pair_terms(in, cfg_.scheme, i, spp_of(i), term);
   }
 }
 
 void gradient_pair_terms(const GradientInput &in, const Scheme &scheme, int i,
-                         const SpacePotential &sp, PairSplit split,
+                         const SpacePotential &sp,
                          const std::function<void(int, const double *)> &term)
 {
   const NeighbourList &list = *in.list;
   const int dim = in.dimension;
   const double p_i = in.pressure[i];
-  const double ref = scheme.taylor_gradient() ? p_i : pressure_minimum(in, i, sp.present);
+  // CMPS's pair terms need the neighbourhood minimum P_hat; the others none
+  const double ref = scheme.cmps ? pressure_minimum(in, i, sp.present) : 0.0;
   double C[9];
   const bool gc = scheme.gc && gc_matrix(list, in.kind, i, in.n0, dim, sp.dx,
                                          sp.present ? sp.weight : 0.0, C);
@@ -286,13 +287,11 @@ void gradient_pair_terms(const GradientInput &in, const Scheme &scheme, int i,
     const int j = list.index[k];
     if (!has_pressure(in.kind[j])) continue;
     const double diff = scheme.cmps ? (p_i + in.pressure[j]) - (ref + in.p_min[j])
-                        : split == PairSplit::MOMENTUM ? p_i + in.pressure[j]
-                                                       : in.pressure[j] - ref;
+                                    : p_i + in.pressure[j];
     emit(j, &list.dx[3 * k], list.dist[k], list.weight[k], diff);
   }
   if (sp.present) {
-    const double diff = scheme.cmps ? p_i - (ref + std::min(0.0, p_i))
-                        : split == PairSplit::MOMENTUM ? p_i : -ref;
+    const double diff = scheme.cmps ? p_i - (ref + std::min(0.0, p_i)) : p_i;
     emit(-1, sp.dx, sp.dist, sp.weight, diff);
   }
 }

@@ -146,17 +146,14 @@ class ReactionSink {
 };
 
 // j's term of the scheme's <grad P>_i (scheme_gradient, SCHEMES.md 1.3, 2.1,
-// 2.6, 4.1): term(j, g) for every pressure neighbour, j = -1 for the SPP.
-// SCHEME: the scheme's own pair terms, M_i (P_j - P_ref,i) r_ij w / r^2 with
-// M_i = C_i / n0 or d / n0; they sum to scheme_gradient's result.
-// MOMENTUM: the same gradient split as M_i sum_j (P_i + P_j) r_ij w / r^2
-// minus the self term (P_i + P_ref,i) M_i sum_j r_ij w / r^2 (zero in a full
-// support), whose pair terms are antisymmetric for M_i = M_j: the pair force
-// of doc/compute_mps_force.rst.  CMPS's pair terms are antisymmetric already
-// and are the same in both.
-enum class PairSplit { SCHEME, MOMENTUM };
+// 2.6, 4.1) in the momentum-conserving split: term(j, g) for every pressure
+// neighbour, j = -1 for the SPP.  The gradient written as M_i sum_j (P_i + P_j)
+// r_ij w / r^2 minus the self term (P_i + P_ref,i) M_i sum_j r_ij w / r^2 (zero
+// in a full support), M_i = C_i / n0 or d / n0, has pair terms that are
+// antisymmetric for M_i = M_j: the pair force of doc/compute_mps_force.rst.
+// CMPS's own pair terms are antisymmetric already and are kept.
 void gradient_pair_terms(const GradientInput &in, const Scheme &scheme, int i,
-                         const SpacePotential &sp, PairSplit split,
+                         const SpacePotential &sp,
                          const std::function<void(int, const double *)> &term);
 
 // Copies fields of local particles to their ghost images.
