@@ -195,13 +195,12 @@ SolveReport PressureSolver::solve(const SparseRows &rows, std::vector<double> &p
   check(KSPSetReusePreconditioner(impl_->ksp, rebuild ? PETSC_FALSE : PETSC_TRUE),
         "KSPSetReusePreconditioner");
   if (rebuild) solves_since_setup_ = 0;
-  if (singular && symmetric_ && rebuild) {
+  if (singular && symmetric_) {
     // the preconditioner of a singular A would factor a singular coarse
     // matrix, and round-off there makes it indefinite (DIVERGED_INDEFINITE_PC
     // within tens of steps).  It is built from A with one row pinned
     // instead: A + a_00 e_0 e_0^T is positive definite, and CG still solves
-    // A p = b on the range.  Only when the preconditioner is set up: a
-    // reused one keeps what it was built from.
+    // A p = b on the range.
     Mat pinned;
     check(MatDuplicate(A, MAT_COPY_VALUES, &pinned), "MatDuplicate");
     if (owns_row_0) check(MatSetValue(pinned, 0, 0, a00, ADD_VALUES), "MatSetValue");
