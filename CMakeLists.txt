@@ -39,6 +39,7 @@ add_library(mpsdem_numerics STATIC
   src/mps/occupation.cpp
   src/mps/sphere_exchange.cpp
   src/mps/open_boundary.cpp
+  src/mps/balance_cuts.cpp
   src/mps/petsc_runtime.cpp
   src/mps/h5_writer.cpp)
 target_include_directories(mpsdem_numerics PUBLIC src ${HDF5_C_INCLUDE_DIRS})
@@ -53,6 +54,7 @@ set(MPSDEM_HOST_SOURCES
   src/host/fix_mps_solid.cpp
   src/host/fix_mps_solid_spheres.cpp
   src/host/fix_mps_open.cpp
+  src/host/fix_mps_balance.cpp
   src/host/compute_mps_probe.cpp
   src/host/compute_mps_force.cpp
   src/host/compute_mps_front.cpp

@@ -1,6 +1,6 @@
 find_package(GTest REQUIRED)
 add_executable(test_numerics test_main.cpp test_kernel_lattice.cpp test_operators.cpp test_ppe.cpp
-  test_h5.cpp test_schemes.cpp test_coupling.cpp test_spheres.cpp)
+  test_h5.cpp test_schemes.cpp test_coupling.cpp test_spheres.cpp test_balance.cpp)
 target_link_libraries(test_numerics PRIVATE mpsdem_numerics GTest::gtest)
 add_test(NAME numerics COMMAND test_numerics)
 set_tests_properties(numerics PROPERTIES TIMEOUT 120)
@@ -28,6 +28,18 @@ foreach(host lammps liggghts)
            COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/parity/check.py ranks ${host} tank)
 endforeach()
 add_test(NAME parity_hosts_tank COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/parity/check.py hosts tank)
+# fix mps/balance moving the cuts every 10 steps: 1 rank against 2 and 4
+# (a 2 by 2 grid), and 2 ranks in the periodic channel
+foreach(host lammps liggghts)
+  foreach(many 2 4)
+    add_test(NAME parity_balanced${many}_tank_${host}
+             COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/parity/check.py balanced ${host} ${many} tank)
+    set_tests_properties(parity_balanced${many}_tank_${host}
+                         PROPERTIES ENVIRONMENT "${MPSDEM_ENV}" TIMEOUT 600)
+  endforeach()
+  add_test(NAME parity_balanced2_channel_${host}
+           COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/parity/check.py balanced ${host} 2 channel)
+endforeach()
 # the schemes' own ghost exchanges (CMPS minima, DS displacements, dummy
 # links, ECS state, SPP, XSPH, densities) on 1 vs 2 ranks and across hosts
 set(MPSDEM_PARITY_SCHEME "scheme CMPS-HS-HL-ECS-GC-DS-SPP xsph 0.05")
@@ -91,6 +103,7 @@ set_tests_properties(parity_ranks_tank_schemes_lammps parity_ranks_tank_schemes_
   PROPERTIES ENVIRONMENT "MPSDEM_BUILD=${CMAKE_BINARY_DIR}" TIMEOUT 600)
 set_tests_properties(parity_ranks_lammps parity_ranks_liggghts parity_hosts
   parity_ranks_tank_lammps parity_ranks_tank_liggghts parity_hosts_tank
+  parity_balanced2_channel_lammps parity_balanced2_channel_liggghts
   state_migrate_lammps state_migrate_liggghts state_restart_lammps state_restart_liggghts
   state_restart_ecs_lammps state_restart_ecs_liggghts
   regression_hydrostatic_quick regression_dam_break_ko_quick

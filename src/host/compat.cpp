@@ -82,6 +82,35 @@ int find_fix(LAMMPS_NS::Modify *modify, const char *id)
   return -1;
 }
 
+void set_nonuniform_layout(LAMMPS_NS::Comm *comm)
+{
+#if defined(MPSDEM_HOST_LIGGGHTS)
+  comm->uniform = 0;
+#else
+  comm->layout = LAMMPS_NS::Comm::LAYOUT_NONUNIFORM;
+#endif
+}
+
+bool tiled_layout(LAMMPS_NS::Comm *comm)
+{
+#if defined(MPSDEM_HOST_LIGGGHTS)
+  (void) comm;
+  return false;
+#else
+  return comm->layout == LAMMPS_NS::Comm::LAYOUT_TILED;
+#endif
+}
+
+void declare_moving_subdomains(LAMMPS_NS::Fix *fix)
+{
+#if defined(MPSDEM_HOST_LIGGGHTS)
+  fix->box_change_domain = 1;
+#else
+  fix->box_change |= LAMMPS_NS::Fix::BOX_CHANGE_DOMAIN;
+  fix->pre_exchange_migrate = 1;
+#endif
+}
+
 namespace {
 std::string &failure_message()
 {

@@ -85,4 +85,14 @@ int find_fix(LAMMPS_NS::Modify *modify, const char *id);
 enum class LostAtoms { ERROR, WARN, IGNORE };
 LostAtoms lost_atoms(LAMMPS_NS::LAMMPS *lmp);
 
+// Sub-domains of unequal size on the processor grid (LIGGGHTS: comm->uniform,
+// LAMMPS: comm->layout).  tiled_layout: LAMMPS after `balance rcb`, which a
+// grid of cuts cannot describe.
+void set_nonuniform_layout(LAMMPS_NS::Comm *comm);
+bool tiled_layout(LAMMPS_NS::Comm *comm);
+// Tells the host that fix moves the sub-domain boundaries and migrates atoms
+// in pre_exchange, so that it sets its communication up again at each
+// reneighbouring (the flags differ between the hosts).
+void declare_moving_subdomains(LAMMPS_NS::Fix *fix);
+
 }  // namespace mpsdem

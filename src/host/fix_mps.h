@@ -55,6 +55,7 @@ class FixMPS : public Fix, public mps::Exchange {
   // the kind from the fluid, wall and dummy groups alone (no solids)
   int kind_of_fluid_groups(int i) const;
   double l0() const { return cfg_.l0; }
+  double kernel_radius() const { return cfg_.re; }
   double fluid_density() const { return cfg_.rho; }
   double viscosity() const { return cfg_.nu; }
   int dimension() const { return cfg_.dimension; }

@@ -9,6 +9,7 @@
 #include "host/compute_mps_probe.h"
 #include "host/dump_mps_h5.h"
 #include "host/fix_mps.h"
+#include "host/fix_mps_balance.h"
 #include "host/fix_mps_open.h"
 #include "host/fix_mps_solid.h"
 #include "output.h"
@@ -20,6 +21,7 @@ namespace {
 Fix *create_fix_mps(LAMMPS *lmp, int narg, char **arg) { return new FixMPS(lmp, narg, arg); }
 Fix *create_fix_mps_solid(LAMMPS *lmp, int narg, char **arg) { return new FixMPSSolid(lmp, narg, arg); }
 Fix *create_fix_mps_open(LAMMPS *lmp, int narg, char **arg) { return new FixMPSOpen(lmp, narg, arg); }
+Fix *create_fix_mps_balance(LAMMPS *lmp, int narg, char **arg) { return new FixMPSBalance(lmp, narg, arg); }
 
 #if defined(MPSDEM_HOST_LAMMPS)
 Dump *create_dump_mps_h5(LAMMPS *lmp, int narg, char **arg) { return new DumpMPSH5(lmp, narg, arg); }
@@ -57,7 +59,7 @@ namespace mpsdem {
 
 const char *style_list()
 {
-  return "  fix mps\n  fix mps/solid\n  fix mps/open\n  compute mps/probe\n  compute mps/front\n  compute mps/force\n  dump mps/h5\n";
+  return "  fix mps\n  fix mps/solid\n  fix mps/open\n  fix mps/balance\n  compute mps/probe\n  compute mps/front\n  compute mps/force\n  dump mps/h5\n";
 }
 
 void register_styles(LAMMPS *lmp)
@@ -66,6 +68,7 @@ void register_styles(LAMMPS *lmp)
   (*lmp->modify->fix_map)["mps"] = &create_fix_mps;
   (*lmp->modify->fix_map)["mps/solid"] = &create_fix_mps_solid;
   (*lmp->modify->fix_map)["mps/open"] = &create_fix_mps_open;
+  (*lmp->modify->fix_map)["mps/balance"] = &create_fix_mps_balance;
   (*lmp->modify->compute_map)["mps/probe"] = &create_compute<ComputeMPSProbe>;
   (*lmp->modify->compute_map)["mps/front"] = &create_compute<ComputeMPSFront>;
   (*lmp->modify->compute_map)["mps/force"] = &create_compute<ComputeMPSForce>;
@@ -74,6 +77,7 @@ void register_styles(LAMMPS *lmp)
   (*(lmp->modify->*member_of(FixMapTag()))) ["mps"] = &create_fix_mps;
   (*(lmp->modify->*member_of(FixMapTag()))) ["mps/solid"] = &create_fix_mps_solid;
   (*(lmp->modify->*member_of(FixMapTag()))) ["mps/open"] = &create_fix_mps_open;
+  (*(lmp->modify->*member_of(FixMapTag()))) ["mps/balance"] = &create_fix_mps_balance;
   (*(lmp->modify->*member_of(ComputeMapTag())))["mps/probe"] = &create_compute<ComputeMPSProbe>;
   (*(lmp->modify->*member_of(ComputeMapTag())))["mps/front"] = &create_compute<ComputeMPSFront>;
   (*(lmp->modify->*member_of(ComputeMapTag())))["mps/force"] = &create_compute<ComputeMPSForce>;

@@ -9,6 +9,10 @@ periodic boundary) must agree to the solver tolerance.
                                                       a larger one, with sub-domains
                                                       thinner than the ghost cutoff)
   check.py hosts [channel|tank] [FIX KEYWORDS]        LAMMPS vs LIGGGHTS, 2 ranks
+  check.py balanced HOST NP [channel|tank]           1 rank vs NP ranks whose cuts fix
+                                                      mps/balance moves every 10 steps:
+                                                      the same pressures, and the run
+                                                      starts balanced
 
 FIX KEYWORDS (one argument) are appended to the fix, e.g. a scheme string:
 the schemes add ghost exchanges of their own (CMPS minima, DS displacements,
@@ -27,11 +31,18 @@ import mpsdem_run as R  # noqa: E402
 TOL = 1e-6
 
 
-def run(host, np, workdir, tag, geometry, extra=""):
+# threshold 1.0: rebalance at every 10th step, so atoms keep changing ranks
+BALANCE = ("fix bal all mps/balance 10 1.0 xy weight group 2 wall 0.2 dummy 0.1\n"
+           "thermo_style custom step f_bal f_bal[1] f_bal[2] f_water[1]\n")
+
+
+def run(host, np, workdir, tag, geometry, extra="", balance=False):
     out = f"{tag}.dump"
     fmt = '"%d %d %.16g %.16g %.16g %.16g %.16g %.16g"'
     with open(os.path.join(workdir, "dump_format.in"), "w") as f:
         f.write(f"dump_modify d format {'line ' if host == 'lammps' else ''}{fmt}\n")
+    with open(os.path.join(workdir, "balance.in"), "w") as f:
+        f.write(BALANCE if balance else "")
     cmd = R.mpirun_prefix(np) + [R.launcher(host), "-in", os.path.join(HERE, "in.parity"),
                                  "-var", "out", out, "-var", "xbound", "p" if geometry == "channel" else "f", "-log", f"log.{tag}", "-screen", "none",
                                  "-var", "extra", extra, "-var", "ksp", "bcgs" if "HS" in extra else "cg"]
@@ -42,7 +53,30 @@ def run(host, np, workdir, tag, geometry, extra=""):
             print(f.read()[-3000:])
         sys.exit(f"FAIL: {host} on {np} rank(s) did not run")
     step, cols = R.read_last_dump(os.path.join(workdir, out))
+    if balance:
+        check_balanced(os.path.join(workdir, f"log.{tag}"), geometry, np)
     return step, cols
+
+
+def check_balanced(log, geometry, np):
+    """The balancer ran and left the weight even: at step 0 the imbalance
+    before (f_bal[1]) and after (f_bal); by the end, how often it moved."""
+    with open(log) as f:
+        rows = R.thermo_rows(f.read())
+    # LIGGGHTS heads the columns without the f_
+    def col(row, name):
+        return row[name] if name in row else row[name[2:]]
+    first, last = rows[0], rows[-1]
+    before, after, count = col(first, "f_bal[1]"), col(first, "f_bal"), col(last, "f_bal[2]")
+    print(f"fix mps/balance on {np} ranks ({geometry}): imbalance {before:.3f} -> {after:.3f} at "
+          f"the start, {count:.0f} rebalancings, {col(last, 'f_bal'):.3f} at step {last['Step']:.0f}")
+    # a lattice column's weight is the resolution: within 10 % of even
+    if not after <= 1.10:
+        sys.exit(f"FAIL: fix mps/balance left an imbalance of {after:.3f}")
+    if geometry == "tank" and not before >= 1.3:
+        sys.exit(f"FAIL: the tank should start unbalanced on an even grid ({before:.3f})")
+    if not count >= 6:
+        sys.exit(f"FAIL: fix mps/balance rebalanced {count:.0f} times in 60 steps, not 7")
 
 
 def compare(a, b, label, geometry):
@@ -64,6 +98,15 @@ def compare(a, b, label, geometry):
 def main():
     with tempfile.TemporaryDirectory() as work:
         many = {"ranks": 2, "ranks4": 4, "ranks8": 8}.get(sys.argv[1])
+        if sys.argv[1] == "balanced":
+            host, np, geometry = sys.argv[2], int(sys.argv[3]), sys.argv[4]
+            subprocess.run(["/usr/bin/python3", os.path.join(HERE, "make_data.py"), geometry,
+                            os.path.join(work, "parity.data")], check=True)
+            compare(run(host, 1, work, "np1", geometry),
+                    run(host, np, work, f"np{np}", geometry, balance=True),
+                    f"{host} 1 vs {np} balanced ranks", geometry)
+            print("1 passed, 0 failed")
+            return
         if many:
             host, rest = sys.argv[2], sys.argv[3:]
         else:
