@@ -156,6 +156,18 @@ CASES = [
     case("triclinic box", "the box is triclinic, fix mps needs an orthogonal box",
          pre="change_box all triclinic", hosts=("lammps", "liggghts")),
     case("bad switch value", "keyword 'gc' takes yes or no", extra="gc maybe"),
+    case("balance dimension unknown", "dimensions 'xq': give x, y, z or a combination",
+         post="fix bal all mps/balance 10 1.05 xq", hosts=("lammps", "liggghts")),
+    case("balance dimension beyond 2D", "a 2D run has no z cuts",
+         post="fix bal all mps/balance 10 1.05 xz"),
+    case("balance threshold below 1", "threshold must be >= 1",
+         post="fix bal all mps/balance 10 0.9 x"),
+    case("balance weight group missing", "group 'walls' does not exist",
+         post="fix bal all mps/balance 10 1.05 x weight group 1 walls 0.2", hosts=("lammps", "liggghts")),
+    case("balance weight pairs missing", "N pairs of group and weight must follow",
+         post="fix bal all mps/balance 10 1.05 x weight group 2 wall 0.2"),
+    case("balance unknown keyword", "unknown keyword 'out'",
+         post="fix bal all mps/balance 10 1.05 x out balance.txt"),
 ]
 
 
