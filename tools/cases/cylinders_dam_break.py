@@ -23,7 +23,6 @@ every 0.1 s):
 The quick variant (l0 = 2.5 mm, to 0.3 s) reports what it reaches.
 """
 import os
-import re
 
 import mpsdem_run as R
 
@@ -109,17 +108,12 @@ def metrics(rundir, variables_, log):
 def timing(log):
     """Mean PPE iterations and the coupling's share of the MPS step, from fix
     mps's timing line (the last run)."""
-    out = {}
-    lines = [l for l in log.splitlines() if l.startswith("fix mps timing")]
-    if lines:
-        line = lines[-1]
-        it = re.search(r"mean PPE iterations ([0-9.]+)", line)
-        cp = re.search(r"coupling ([0-9.eE+-]+)", line)
-        tot = re.search(r"total ([0-9.eE+-]+)", line)
-        if it:
-            out["ppe_iterations_mean"] = float(it.group(1))
-        if cp and tot and float(tot.group(1)) > 0:
-            out["coupling_share"] = float(cp.group(1)) / float(tot.group(1))
+    t = R.mps_timing(log)
+    if not t:
+        return {}
+    out = {"ppe_iterations_mean": t["iterations"]}
+    if t["total"] > 0 and "coupling" in t["phases"]:
+        out["coupling_share"] = t["phases"]["coupling"] / t["total"]
     return out
 
 
