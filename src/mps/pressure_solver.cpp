@@ -28,50 +28,72 @@ static void check(PetscErrorCode ierr, const char *what)
               "); rerun with -mps_ksp_view or another -mps_pc_type to diagnose");
 }
 
-// The local rows in CSR form with each row's columns sorted and repeated
+// The arrays a matrix is made of, each row's columns sorted and repeated
 // columns summed (a dummy linked to a wall adds to that wall's column), as
-// PETSc's matrices made from arrays want them.
-static void compress_rows(const SparseRows &rows, std::vector<PetscInt> &start,
-                          std::vector<PetscInt> &columns, std::vector<PetscScalar> &values)
-{
-  const int n = rows.rows();
-  start.assign(n + 1, 0);
-  columns.resize(rows.column.size());
-  values.resize(rows.value.size());
-  PetscInt end = 0;
-  for (int i = 0; i < n; ++i) {
-    const PetscInt first = end;
-    for (int k = rows.start[i]; k < rows.start[i + 1]; ++k) {
-      const PetscInt c = static_cast<PetscInt>(rows.column[k]);
-      // insertion into the sorted row so far: rows hold ten to forty entries
-      PetscInt at = end;
-      while (at > first && columns[at - 1] > c) --at;
-      if (at > first && columns[at - 1] == c) {
-        values[at - 1] += rows.value[k];   // the order ADD_VALUES would sum in
-        continue;
-      }
-      for (PetscInt m = end; m > at; --m) {
-        columns[m] = columns[m - 1];
-        values[m] = values[m - 1];
-      }
-      columns[at] = c;
-      values[at] = rows.value[k];
-      ++end;
-    }
-    start[i + 1] = end;
-  }
-  columns.resize(end);
-  values.resize(end);
-}
-
-// The arrays a matrix is made of (rows sorted and merged); on several ranks
-// also split into the block of this rank's own columns and the rest.
+// PETSc's matrices made from arrays want them: the block of the columns this
+// rank owns (local ids) and the rest (global ids; empty on one rank).
 struct CsrArrays {
-  std::vector<PetscInt> start, columns;
-  std::vector<PetscScalar> values;
   std::vector<PetscInt> start_own, columns_own, start_other, columns_other;
   std::vector<PetscScalar> values_own, values_other;
 };
+
+// Adds column c with value v to the sorted row segment [first, end) of
+// columns / values, summing a repeated column; returns the new end.  An
+// insertion: rows hold ten to forty entries.
+static PetscInt insert_sorted(PetscInt *columns, PetscScalar *values, PetscInt first, PetscInt end,
+                              PetscInt c, PetscScalar v)
+{
+  PetscInt at = end;
+  while (at > first && columns[at - 1] > c) --at;
+  if (at > first && columns[at - 1] == c) {
+    values[at - 1] += v;   // the order ADD_VALUES would sum in
+    return end;
+  }
+  for (PetscInt m = end; m > at; --m) {
+    columns[m] = columns[m - 1];
+    values[m] = values[m - 1];
+  }
+  columns[at] = c;
+  values[at] = v;
+  return end + 1;
+}
+
+// Sorts, merges and (split: several ranks) splits the local rows in one
+// pass; the rows owned are the global ids [lo, lo + n).  On one rank every
+// column is owned, ghosts being periodic images of local atoms.
+static void compress_rows(const SparseRows &rows, long lo, int n, bool split, CsrArrays &csr)
+{
+  const int count = rows.rows();
+  // sizes first: growing the arrays entry by entry cost as much as the sort
+  std::size_t other = 0;
+  if (split)
+    for (long c : rows.column) other += c < lo || c >= lo + n;
+  csr.start_own.assign(count + 1, 0);
+  csr.start_other.assign(count + 1, 0);
+  csr.columns_own.resize(rows.column.size() - other);
+  csr.values_own.resize(rows.column.size() - other);
+  csr.columns_other.resize(other);
+  csr.values_other.resize(other);
+  PetscInt own = 0, rest = 0;
+  for (int i = 0; i < count; ++i) {
+    const PetscInt own_first = own, rest_first = rest;
+    for (int k = rows.start[i]; k < rows.start[i + 1]; ++k) {
+      const long c = rows.column[k];
+      if (!split || (c >= lo && c < lo + n))
+        own = insert_sorted(csr.columns_own.data(), csr.values_own.data(), own_first, own,
+                            static_cast<PetscInt>(c - lo), rows.value[k]);
+      else
+        rest = insert_sorted(csr.columns_other.data(), csr.values_other.data(), rest_first, rest,
+                             static_cast<PetscInt>(c), rows.value[k]);
+    }
+    csr.start_own[i + 1] = own;
+    csr.start_other[i + 1] = rest;
+  }
+  csr.columns_own.resize(own);
+  csr.values_own.resize(own);
+  csr.columns_other.resize(rest);
+  csr.values_other.resize(rest);
+}
 
 static PetscErrorCode destroy_csr(void *arrays)
 {
@@ -190,39 +212,21 @@ SolveReport PressureSolver::solve(const SparseRows &rows, std::vector<double> &p
   // (a reused preconditioner keeps older matrices alive)
   std::unique_ptr<CsrArrays> owned(new CsrArrays);
   CsrArrays *csr = owned.get();
-  compress_rows(rows, csr->start, csr->columns, csr->values);
+  compress_rows(rows, lo, n, ranks > 1, *csr);
+  std::vector<PetscInt> &ds = csr->start_own, &dc = csr->columns_own;
+  std::vector<PetscInt> &os = csr->start_other, &oc = csr->columns_other;
+  std::vector<PetscScalar> &dv = csr->values_own, &ov = csr->values_other;
+  // an empty array may be a null pointer, which PETSc reads as "none given"
+  // (a rank without off-rank couplings, or without rows)
+  for (auto *part : {&dc, &oc}) if (part->empty()) part->push_back(0);
+  for (auto *part : {&dv, &ov}) if (part->empty()) part->push_back(0.0);
   if (ranks == 1) {
-    check(MatCreateSeqAIJWithArrays(comm_, n, n, csr->start.data(), csr->columns.data(),
-                                    csr->values.data(), &A), "MatCreateSeqAIJWithArrays");
+    std::vector<PetscInt>().swap(os);
+    std::vector<PetscInt>().swap(oc);
+    std::vector<PetscScalar>().swap(ov);
+    check(MatCreateSeqAIJWithArrays(comm_, n, n, ds.data(), dc.data(), dv.data(), &A),
+          "MatCreateSeqAIJWithArrays");
   } else {
-    // the rows split into the columns this rank owns (local ids) and the
-    // others (global ids), both still sorted
-    const std::vector<PetscInt> &start = csr->start, &column = csr->columns;
-    std::vector<PetscInt> &ds = csr->start_own, &dc = csr->columns_own;
-    std::vector<PetscInt> &os = csr->start_other, &oc = csr->columns_other;
-    std::vector<PetscScalar> &dv = csr->values_own, &ov = csr->values_other;
-    ds.assign(1, 0);
-    os.assign(1, 0);
-    for (int i = 0; i < n; ++i) {
-      for (PetscInt k = start[i]; k < start[i + 1]; ++k) {
-        if (column[k] >= lo && column[k] < lo + n) {
-          dc.push_back(column[k] - lo);
-          dv.push_back(csr->values[k]);
-        } else {
-          oc.push_back(column[k]);
-          ov.push_back(csr->values[k]);
-        }
-      }
-      ds.push_back(static_cast<PetscInt>(dc.size()));
-      os.push_back(static_cast<PetscInt>(oc.size()));
-    }
-    // the parts are what the matrix keeps; the merged rows are not needed
-    std::vector<PetscInt>().swap(csr->columns);
-    std::vector<PetscScalar>().swap(csr->values);
-    // an empty array may be a null pointer, which PETSc reads as "none
-    // given" (a rank without off-rank couplings, or without rows)
-    for (auto *part : {&dc, &oc}) if (part->empty()) part->push_back(0);
-    for (auto *part : {&dv, &ov}) if (part->empty()) part->push_back(0.0);
     check(MatCreateMPIAIJWithSplitArrays(comm_, n, n, PETSC_DETERMINE, PETSC_DETERMINE,
                                          ds.data(), dc.data(), dv.data(), os.data(), oc.data(),
                                          ov.data(), &A), "MatCreateMPIAIJWithSplitArrays");
