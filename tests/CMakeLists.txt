@@ -29,7 +29,7 @@ foreach(host lammps liggghts)
 endforeach()
 add_test(NAME parity_hosts_tank COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/parity/check.py hosts tank)
 # fix mps/balance moving the cuts every 10 steps: 1 rank against 2 and 4
-# (a 2 by 2 grid), and 2 ranks in the periodic channel
+# (a 2 by 2 grid, and a row of 4 columns), and 2 ranks in the periodic channel
 foreach(host lammps liggghts)
   foreach(many 2 4)
     add_test(NAME parity_balanced${many}_tank_${host}
@@ -39,6 +39,12 @@ foreach(host lammps liggghts)
   endforeach()
   add_test(NAME parity_balanced2_channel_${host}
            COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/parity/check.py balanced ${host} 2 channel)
+  # a narrow water column on a row of 4 ranks: the cuts need several
+  # rebalancings, one slab at a time
+  add_test(NAME parity_balanced4_columns_${host}
+           COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/parity/check.py balanced ${host} 4 column "4 1 1")
+  set_tests_properties(parity_balanced4_columns_${host}
+                       PROPERTIES ENVIRONMENT "${MPSDEM_ENV}" TIMEOUT 600)
 endforeach()
 # the schemes' own ghost exchanges (CMPS minima, DS displacements, dummy
 # links, ECS state, SPP, XSPH, densities) on 1 vs 2 ranks and across hosts

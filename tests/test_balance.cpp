@@ -2,6 +2,7 @@
 // property is paired with a contrast case that fails.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -99,4 +100,45 @@ TEST(Balance, BinsClampToTheBox)
   EXPECT_EQ(histogram_bin(0.55, 10), 5);
   EXPECT_EQ(histogram_bin(1.0, 10), 9);   // an atom on the upper face
   EXPECT_EQ(histogram_bin(3.0, 10), 9);
+}
+
+TEST(Balance, CutsMoveAtMostOneNeighbour)
+{
+  // four even slabs; the water wants all cuts near the left end
+  const std::vector<double> old_cuts = {0.0, 0.25, 0.5, 0.75, 1.0};
+  std::vector<double> hist(1000, 0.0);
+  for (int b = 0; b < 100; ++b) hist[b] = 1.0;
+  auto cuts = equal_weight_cuts(hist, 4, 0.01);
+  EXPECT_LT(cuts[3], 0.25);   // contrast: unlimited, cut 3 passes two slabs
+  limit_to_neighbours(cuts, old_cuts);
+  for (int k = 1; k < 4; ++k) {
+    EXPECT_GE(cuts[k], old_cuts[k - 1]) << k;
+    EXPECT_LE(cuts[k], old_cuts[k + 1]) << k;
+    EXPECT_GT(cuts[k], cuts[k - 1]) << k;
+  }
+  // so every position's new slab is its old one or a neighbour
+  for (int i = 0; i < 1000; ++i) {
+    const double f = (i + 0.5) / 1000;
+    EXPECT_LE(std::abs(slab_of(cuts, f) - slab_of(old_cuts, f)), 1) << f;
+  }
+  // repeated, the cuts reach the balanced ones
+  const auto balanced = equal_weight_cuts(hist, 4, 0.01);
+  for (int round = 0; round < 3; ++round) {
+    const auto before = cuts;
+    cuts = equal_weight_cuts(hist, 4, 0.01);
+    limit_to_neighbours(cuts, before);
+  }
+  for (int k = 0; k <= 4; ++k) EXPECT_NEAR(cuts[k], balanced[k], 1e-12) << k;
+}
+
+TEST(Balance, SlabOfAPosition)
+{
+  const std::vector<double> cuts = {0.0, 0.2, 0.7, 1.0};
+  EXPECT_EQ(slab_of(cuts, 0.0), 0);
+  EXPECT_EQ(slab_of(cuts, 0.19), 0);
+  EXPECT_EQ(slab_of(cuts, 0.2), 1);   // a cut belongs to the slab above it
+  EXPECT_EQ(slab_of(cuts, 0.99), 2);
+  EXPECT_EQ(slab_of(cuts, 1.0), 2);   // the upper face: the last slab
+  EXPECT_EQ(slab_of(cuts, -0.1), 0);
+  EXPECT_EQ(slab_of(cuts, 1.3), 2);
 }

@@ -107,7 +107,6 @@ void declare_moving_subdomains(LAMMPS_NS::Fix *fix)
   fix->box_change_domain = 1;
 #else
   fix->box_change |= LAMMPS_NS::Fix::BOX_CHANGE_DOMAIN;
-  fix->pre_exchange_migrate = 1;
 #endif
 }
 

@@ -90,9 +90,9 @@ LostAtoms lost_atoms(LAMMPS_NS::LAMMPS *lmp);
 // grid of cuts cannot describe.
 void set_nonuniform_layout(LAMMPS_NS::Comm *comm);
 bool tiled_layout(LAMMPS_NS::Comm *comm);
-// Tells the host that fix moves the sub-domain boundaries and migrates atoms
-// in pre_exchange, so that it sets its communication up again at each
-// reneighbouring (the flags differ between the hosts).
+// Tells the host that fix moves the sub-domain boundaries in pre_exchange,
+// so that it sets its communication up again at each reneighbouring (the
+// flags differ between the hosts).
 void declare_moving_subdomains(LAMMPS_NS::Fix *fix);
 
 }  // namespace mpsdem

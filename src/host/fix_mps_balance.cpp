@@ -1,15 +1,13 @@
 // fix mps/balance: host glue.  Each moving dimension gets a weight
 // histogram summed over all ranks; src/mps/balance_cuts turns it into cuts
-// of equal weight, which become the host's split fractions.  Atoms then go
-// to their new owners by irregular communication, before the host's own
-// exchange and ghost set-up.
+// of equal weight, which become the host's split fractions.  A cut moves
+// at most across the sub-domains next to it, so that the host's own
+// exchange takes every atom to its new rank.
 #include "host/fix_mps_balance.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-
-#include "irregular.h"
 
 #include "host/fix_mps.h"
 #include "host/keywords.h"
@@ -144,6 +142,34 @@ double FixMPSBalance::imbalance() const
   return mps::imbalance_factor(largest, total, comm->nprocs);
 }
 
+// The imbalance the current cuts give once every atom has gone to the rank
+// whose sub-domain holds it (the host's exchange, right after).
+double FixMPSBalance::imbalance_after_move() const
+{
+  const int *grid = comm->procgrid;
+  std::vector<double> mine(static_cast<std::size_t>(grid[0]) * grid[1] * grid[2], 0.0);
+  std::vector<double> all(mine.size(), 0.0);
+  const std::vector<double> splits[3] = {
+      std::vector<double>(comm->xsplit, comm->xsplit + grid[0] + 1),
+      std::vector<double>(comm->ysplit, comm->ysplit + grid[1] + 1),
+      std::vector<double>(comm->zsplit, comm->zsplit + grid[2] + 1)};
+  double **x = atom->x;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    int cell[3];
+    for (int d = 0; d < 3; ++d)
+      cell[d] = mps::slab_of(splits[d], (x[i][d] - domain->boxlo[d]) / domain->prd[d]);
+    mine[cell[0] + grid[0] * (cell[1] + static_cast<std::size_t>(grid[1]) * cell[2])] +=
+        weight_of(i);
+  }
+  MPI_Allreduce(mine.data(), all.data(), static_cast<int>(all.size()), MPI_DOUBLE, MPI_SUM, world);
+  double largest = 0.0, total = 0.0;
+  for (double w : all) {
+    largest = std::max(largest, w);
+    total += w;
+  }
+  return mps::imbalance_factor(largest, total, comm->nprocs);
+}
+
 // Slabs no thinner than the ghost reach, so that ghosts keep coming from
 // the next rank: fix mps's re + skin, or the host's neighbour cutoff.
 double FixMPSBalance::minimum_width(int dim) const
@@ -161,7 +187,6 @@ void FixMPSBalance::rebalance()
   after_ = before_;
   if (comm->nprocs == 1 || before_ <= threshold_) return;
 
-  domain->pbc();   // atoms inside the box (periodic images mapped back) before binning
   bool moved = false;
   for (int d = 0; d < domain->dimension; ++d)
     if (moves_[d] && comm->procgrid[d] > 1) {
@@ -169,14 +194,13 @@ void FixMPSBalance::rebalance()
       moved = true;
     }
   if (!moved) return;
+  // the host's exchange, right after all pre_exchange calls, moves the atoms
+  // (each at most to a neighbouring rank): a fix that packs per-atom state
+  // from the neighbour lists there (contact histories) still sees them
+  // where its lists do
   mpsdem::set_nonuniform_layout(comm);
   domain->set_local_box();
-
-  // every atom to its new owner now (comm->exchange would reach only the
-  // neighbouring ranks, and later), so that after_ measures the new split
-  Irregular irregular(lmp);
-  irregular.migrate_atoms();
-  after_ = imbalance();
+  after_ = imbalance_after_move();
   ++rebalances_;
 }
 
@@ -191,8 +215,9 @@ void FixMPSBalance::move_cuts(int dim)
     mine[mps::histogram_bin((x[i][dim] - lo) / length, bins)] += weight_of(i);
   MPI_Allreduce(mine.data(), all.data(), bins, MPI_DOUBLE, MPI_SUM, world);
 
-  const std::vector<double> cuts = mps::equal_weight_cuts(all, parts, minimum_width(dim));
+  std::vector<double> cuts = mps::equal_weight_cuts(all, parts, minimum_width(dim));
   double *split = dim == 0 ? comm->xsplit : dim == 1 ? comm->ysplit : comm->zsplit;
+  mps::limit_to_neighbours(cuts, std::vector<double>(split, split + parts + 1));
   for (int k = 0; k <= parts; ++k) split[k] = cuts[k];
 }
 

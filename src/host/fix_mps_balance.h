@@ -23,6 +23,7 @@ class FixMPSBalance : public Fix {
   void parse_arguments(int narg, char **arg);
   double weight_of(int i) const;
   double imbalance() const;
+  double imbalance_after_move() const;
   double minimum_width(int dim) const;
   void rebalance();
   void move_cuts(int dim);

@@ -37,6 +37,20 @@ std::vector<double> equal_weight_cuts(const std::vector<double> &histogram, int 
   return cuts;
 }
 
+void limit_to_neighbours(std::vector<double> &cuts, const std::vector<double> &old_cuts)
+{
+  const std::size_t parts = cuts.size() - 1;
+  for (std::size_t k = 1; k < parts; ++k)
+    cuts[k] = std::clamp(cuts[k], old_cuts[k - 1], old_cuts[k + 1]);
+}
+
+int slab_of(const std::vector<double> &cuts, double f)
+{
+  const int parts = static_cast<int>(cuts.size()) - 1;
+  const int k = static_cast<int>(std::upper_bound(cuts.begin(), cuts.end(), f) - cuts.begin()) - 1;
+  return std::clamp(k, 0, parts - 1);
+}
+
 int histogram_bin(double f, int bins)
 {
   const int b = static_cast<int>(f * bins);

@@ -18,6 +18,16 @@ namespace mps {
 std::vector<double> equal_weight_cuts(const std::vector<double> &histogram, int parts,
                                       double min_width);
 
+// Cuts limited to the sub-domains next to them: new cut k within [old k-1,
+// old k+1], so that every atom's new rank is its old one or a neighbour and
+// the host's ordinary exchange moves it.  Keeps the order and a minimum
+// width the old cuts had.
+void limit_to_neighbours(std::vector<double> &cuts, const std::vector<double> &old_cuts);
+
+// The slab k of cuts with cuts[k] <= f < cuts[k + 1], clamped to the first
+// and last slab (an atom on or past a box face).
+int slab_of(const std::vector<double> &cuts, double f);
+
 // The bin of histogram of `bins` bins that a fraction f of the box length
 // falls in, f clamped to [0, 1].
 int histogram_bin(double f, int bins);

@@ -9,10 +9,14 @@ periodic boundary) must agree to the solver tolerance.
                                                       a larger one, with sub-domains
                                                       thinner than the ghost cutoff)
   check.py hosts [channel|tank] [FIX KEYWORDS]        LAMMPS vs LIGGGHTS, 2 ranks
-  check.py balanced HOST NP [channel|tank]           1 rank vs NP ranks whose cuts fix
+  check.py balanced HOST NP [channel|tank|column] [GRID]
+                                                      1 rank vs NP ranks whose cuts fix
                                                       mps/balance moves every 10 steps:
                                                       the same pressures, and the run
-                                                      starts balanced
+                                                      starts balanced; GRID (e.g.
+                                                      "4 1 1") for the processors
+                                                      command, where cuts move past
+                                                      more than one slab
 
 FIX KEYWORDS (one argument) are appended to the fix, e.g. a scheme string:
 the schemes add ghost exchanges of their own (CMPS minima, DS displacements,
@@ -36,7 +40,7 @@ BALANCE = ("fix bal all mps/balance 10 1.0 xy weight group 2 wall 0.2 dummy 0.1\
            "thermo_style custom step f_bal f_bal[1] f_bal[2] f_water[1]\n")
 
 
-def run(host, np, workdir, tag, geometry, extra="", balance=False):
+def run(host, np, workdir, tag, geometry, extra="", balance=False, grid="* * 1"):
     out = f"{tag}.dump"
     fmt = '"%d %d %.16g %.16g %.16g %.16g %.16g %.16g"'
     with open(os.path.join(workdir, "dump_format.in"), "w") as f:
@@ -45,7 +49,8 @@ def run(host, np, workdir, tag, geometry, extra="", balance=False):
         f.write(BALANCE if balance else "")
     cmd = R.mpirun_prefix(np) + [R.launcher(host), "-in", os.path.join(HERE, "in.parity"),
                                  "-var", "out", out, "-var", "xbound", "p" if geometry == "channel" else "f", "-log", f"log.{tag}", "-screen", "none",
-                                 "-var", "extra", extra, "-var", "ksp", "bcgs" if "HS" in extra else "cg"]
+                                 "-var", "extra", extra, "-var", "ksp", "bcgs" if "HS" in extra else "cg",
+                                 "-var", "grid", grid]
     proc = subprocess.run(cmd, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     if proc.returncode != 0:
         print(proc.stdout)
@@ -54,11 +59,11 @@ def run(host, np, workdir, tag, geometry, extra="", balance=False):
         sys.exit(f"FAIL: {host} on {np} rank(s) did not run")
     step, cols = R.read_last_dump(os.path.join(workdir, out))
     if balance:
-        check_balanced(os.path.join(workdir, f"log.{tag}"), geometry, np)
+        check_balanced(os.path.join(workdir, f"log.{tag}"), geometry, np, grid)
     return step, cols
 
 
-def check_balanced(log, geometry, np):
+def check_balanced(log, geometry, np, grid):
     """The balancer ran and left the weight even: at step 0 the imbalance
     before (f_bal[1]) and after (f_bal); by the end, how often it moved."""
     with open(log) as f:
@@ -70,10 +75,13 @@ def check_balanced(log, geometry, np):
     before, after, count = col(first, "f_bal[1]"), col(first, "f_bal"), col(last, "f_bal[2]")
     print(f"fix mps/balance on {np} ranks ({geometry}): imbalance {before:.3f} -> {after:.3f} at "
           f"the start, {count:.0f} rebalancings, {col(last, 'f_bal'):.3f} at step {last['Step']:.0f}")
-    # a lattice column's weight is the resolution: within 10 % of even
-    if not after <= 1.10:
-        sys.exit(f"FAIL: fix mps/balance left an imbalance of {after:.3f}")
-    if geometry == "tank" and not before >= 1.3:
+    # a lattice column's weight is the resolution: within 10 % of even.  On a
+    # row of columns a cut moves past at most one slab per rebalancing, so
+    # there only the end counts
+    settled = col(last, "f_bal") if grid != "* * 1" else after
+    if not settled <= 1.10:
+        sys.exit(f"FAIL: fix mps/balance left an imbalance of {settled:.3f}")
+    if geometry in ("tank", "column") and not before >= 1.3:
         sys.exit(f"FAIL: the tank should start unbalanced on an even grid ({before:.3f})")
     if not count >= 6:
         sys.exit(f"FAIL: fix mps/balance rebalanced {count:.0f} times in 60 steps, not 7")
@@ -100,11 +108,12 @@ def main():
         many = {"ranks": 2, "ranks4": 4, "ranks8": 8}.get(sys.argv[1])
         if sys.argv[1] == "balanced":
             host, np, geometry = sys.argv[2], int(sys.argv[3]), sys.argv[4]
+            grid = sys.argv[5] if len(sys.argv) > 5 else "* * 1"
             subprocess.run(["/usr/bin/python3", os.path.join(HERE, "make_data.py"), geometry,
                             os.path.join(work, "parity.data")], check=True)
             compare(run(host, 1, work, "np1", geometry),
-                    run(host, np, work, f"np{np}", geometry, balance=True),
-                    f"{host} 1 vs {np} balanced ranks", geometry)
+                    run(host, np, work, f"np{np}", geometry, balance=True, grid=grid),
+                    f"{host} 1 vs {np} balanced ranks, grid {grid}", geometry)
             print("1 passed, 0 failed")
             return
         if many:

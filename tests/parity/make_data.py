@@ -9,6 +9,9 @@ count and both hosts.
                               left wall reaching past the middle: at the
                               non-periodic edges some swaps send nothing but
                               receive ghosts (the case LIGGGHTS got wrong)
+  make_data.py column FILE    the same tank with a narrow dam-break column at
+                              the left wall (a quarter of the width): on a row
+                              of ranks the balanced cuts lie several slabs away
 """
 import sys
 
@@ -34,10 +37,11 @@ if mode == "channel":
     xlo = 0.0
 else:
     nx, ny = 40, 24          # tank interior in l0
+    water_w, water_h = (26, 16) if mode == "tank" else (10, 20)
     for i in range(-4, nx + 4):
         for j in range(-4, ny):
             inside = 0 <= i < nx and j >= 0
-            if inside and not (i < 26 and j < 16):
+            if inside and not (i < water_w and j < water_h):
                 continue
             ring = max(-1 - i if i < 0 else 0, i - nx if i >= nx else 0, -1 - j if j < 0 else 0)
             kind = 1 if inside else (2 if ring == 0 else 3)
