@@ -12,6 +12,12 @@ foreach(host lammps liggghts)
     list(APPEND MPSDEM_COUPLED_TESTS regression_cylinders_dam_break_quick_model${model}_${host})
   endforeach()
 endforeach()
+# fix mps/balance in the coupled example, 2 ranks
+foreach(host lammps liggghts)
+  add_test(NAME balance_cylinders_np2_${host}
+           COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/balance/check.py ${host})
+  list(APPEND MPSDEM_COUPLED_TESTS balance_cylinders_np2_${host})
+endforeach()
 # heavy_sediment (Model 1 with one-atom grains) and block_dump_3d (Model 4, 3D, 2 ranks)
 foreach(host lammps liggghts)
   add_test(NAME regression_heavy_sediment_quick_${host}
