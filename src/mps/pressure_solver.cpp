@@ -69,7 +69,7 @@ static void compress_rows(const SparseRows &rows, long lo, int n, bool split, Cs
   if (split)
     for (long c : rows.column) other += c < lo || c >= lo + n;
   csr.start_own.assign(count + 1, 0);
-  csr.start_other.assign(count + 1, 0);
+  csr.start_other.assign(split ? count + 1 : 0, 0);
   csr.columns_own.resize(rows.column.size() - other);
   csr.values_own.resize(rows.column.size() - other);
   csr.columns_other.resize(other);
@@ -87,7 +87,7 @@ static void compress_rows(const SparseRows &rows, long lo, int n, bool split, Cs
                              static_cast<PetscInt>(c), rows.value[k]);
     }
     csr.start_own[i + 1] = own;
-    csr.start_other[i + 1] = rest;
+    if (split) csr.start_other[i + 1] = rest;
   }
   csr.columns_own.resize(own);
   csr.values_own.resize(own);
@@ -218,15 +218,15 @@ SolveReport PressureSolver::solve(const SparseRows &rows, std::vector<double> &p
   std::vector<PetscScalar> &dv = csr->values_own, &ov = csr->values_other;
   // an empty array may be a null pointer, which PETSc reads as "none given"
   // (a rank without off-rank couplings, or without rows)
-  for (auto *part : {&dc, &oc}) if (part->empty()) part->push_back(0);
-  for (auto *part : {&dv, &ov}) if (part->empty()) part->push_back(0.0);
+  auto pad = [](auto &part) { if (part.empty()) part.push_back(0); };
+  pad(dc);
+  pad(dv);
   if (ranks == 1) {
-    std::vector<PetscInt>().swap(os);
-    std::vector<PetscInt>().swap(oc);
-    std::vector<PetscScalar>().swap(ov);
     check(MatCreateSeqAIJWithArrays(comm_, n, n, ds.data(), dc.data(), dv.data(), &A),
           "MatCreateSeqAIJWithArrays");
   } else {
+    pad(oc);
+    pad(ov);
     check(MatCreateMPIAIJWithSplitArrays(comm_, n, n, PETSC_DETERMINE, PETSC_DETERMINE,
                                          ds.data(), dc.data(), dv.data(), os.data(), oc.data(),
                                          ov.data(), &A), "MatCreateMPIAIJWithSplitArrays");
