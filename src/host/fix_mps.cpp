@@ -229,6 +229,13 @@ void FixMPS::parse_arguments(int narg, char **arg)
     cfg_.wall_mirror = kw.choice("wall_velocity", v[0], {"mirror", "own"},
                                  "mirror: no slip on the wall line; own: the particles' velocities") == 0;
   });
+  kw.add("surface_pressure", 1, [&](char **v) {
+    surface_pressure_given_ = true;
+    cfg_.surface_extrapolated =
+        kw.choice("surface_pressure", v[0], {"zero", "extrapolated"},
+                  "zero: P = 0 at the surface particles; extrapolated: P = 0 half a spacing "
+                  "beyond them") == 1;
+  });
   kw.add("surface_aux", 1, [&](char **v) {
     cfg_.aux_threshold = kw.in_range("surface_aux", v[0], 0.0, INFINITY, false, false, "(0 = off)");
   });
@@ -566,6 +573,18 @@ int FixMPS::kind_of(int i) const
 void FixMPS::attach(FixMPSSolid *solid)
 {
   if (std::find(solids_.begin(), solids_.end(), solid) == solids_.end()) solids_.push_back(solid);
+  // a floating body's buoyancy needs the surface where the water's volume
+  // ends, half a spacing above the surface particles (doc/theory.md)
+  if (!surface_pressure_given_ && !cfg_.surface_extrapolated) {
+    cfg_.surface_extrapolated = true;
+    projection_->set_surface_extrapolated(true);
+    if (comm->me == 0) {
+      const char *msg = "fix mps: surface_pressure extrapolated for the solids (the free surface "
+                        "half a spacing beyond the surface particles)\n";
+      if (screen) fputs(msg, screen);
+      if (logfile) fputs(msg, logfile);
+    }
+  }
   // Model 4's PPE carries the density-gradient term (eq. 3.2.64)
   if (solid->model() == 4 && !density_form_given_) {
     cfg_.density_form = mps::DensityForm::GRADIENT;

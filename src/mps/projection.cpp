@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "mps/error.h"
+#include "mps/surface_pressure.h"
 
 namespace mps {
 
@@ -421,8 +422,10 @@ void Projection::assemble(const ParticleView &p, double dt, long first)
     const long self = first + row;
     const bool fluid_row_with_spp = sch.spp && p.kind[i] == KIND_FLUID;
     if (p.surface[i] != 0.0 && !fluid_row_with_spp) {
+      const double value = surface_value_.empty() ? 0.0 : surface_value_[i];
       rows_.add(self, c_std * n0);
-      rows_.end_row(0.0);
+      rows_.end_row(c_std * n0 * value);
+      solution_[row] = value;
       continue;
     }
     const double rho_i = rho_of(p, i);
@@ -445,6 +448,8 @@ void Projection::assemble(const ParticleView &p, double dt, long first)
         rhs_walls += a * dummy_offset_[j];
       } else if (column_[j] >= 0.0) {
         rows_.add(static_cast<long>(column_[j]), -a);
+      } else if (!surface_value_.empty()) {
+        rhs_walls += a * surface_value_[j];   // a known surface pressure
       }
     }
     double n_i = p.density[i];
@@ -752,6 +757,23 @@ void Projection::measure_state(ParticleView &p)
   }
 }
 
+// Dirichlet values of the surface rows (eq. S.1) from the pressures of the
+// last solve, on local and ghost particles; empty when P = 0 at the centres
+void Projection::surface_pressures(ParticleView &p, Exchange &exchange)
+{
+  surface_value_.clear();
+  if (!cfg_.surface_extrapolated || !cfg_.free_surface) return;
+  exchange.forward({p.pressure}, {});   // ghosts: the last solve's pressures
+  surface_value_.assign(p.nall, 0.0);
+  for (int i = 0; i < p.nlocal; ++i) {
+    if (row_of_[i] < 0 || p.surface[i] == 0.0) continue;
+    if (cfg_.scheme.spp && p.kind[i] == KIND_FLUID) continue;   // a row: its SPP is the surface
+    surface_value_[i] = extrapolated_surface_pressure(list_, i, p.pressure, column_.data(),
+                                                      0.5 * cfg_.l0);
+  }
+  exchange.forward({surface_value_.data()}, {});
+}
+
 // The gauge of a pure-Neumann PPE: shifts the solution so that the mean
 // pressure of the fluid rows is zero, the same on any rank count.
 void Projection::remove_mean_pressure(const ParticleView &p)
@@ -842,6 +864,7 @@ StepReport Projection::projection_stage(ParticleView &p, Exchange &exchange, dou
       column_[i] = double(first + row_of_[i]);
   exchange.forward({column_.data()}, {});
   if (cfg_.dummy_pressure) link_dummies(p, exchange);
+  surface_pressures(p, exchange);
 
   solution_.assign(local_rows, 0.0);
   assemble(p, dt, first);

@@ -83,6 +83,10 @@ struct FluidConfig {
   // which the validated cases were measured with): the wall and dummy
   // particles' own velocities (no slip one row further out)
   bool wall_mirror = false;
+  // free-surface particles: Dirichlet P = 0 at their centres (false), or the
+  // pressure extrapolated to zero half a spacing beyond them (true; doc/theory.md,
+  // "Where the free surface is", eq. S.1), from the last solve
+  bool surface_extrapolated = false;
 };
 
 // Host arrays, refreshed before each call (the host may reallocate them).
@@ -208,6 +212,7 @@ class Projection {
   void add_coupling_time(double seconds) { times_.seconds[PhaseTimes::COUPLING] += seconds; }
   // the PPE density form a coupling style asks for (Model 4: GRADIENT)
   void set_density_form(DensityForm form) { cfg_.density_form = form; }
+  void set_surface_extrapolated(bool on) { cfg_.surface_extrapolated = on; }
   // valid after projection_stage for the local particles of that call
   const SolidAccelerations &solid_accelerations() const { return solid_; }
   const StabiliserStats &stabiliser_stats() const { return stats_; }
@@ -256,6 +261,7 @@ class Projection {
   void gradient_stats(const GradientInput &in, int i, const double *grad, double rho_i, double dt);
   void dummy_pressures(ParticleView &p, Exchange &exchange);
   void remove_mean_pressure(const ParticleView &p);
+  void surface_pressures(ParticleView &p, Exchange &exchange);
   void measure_wall_depths(ParticleView &p, Exchange &exchange);
   // pair: receives j and j's term of the result (for the wall reactions)
   void viscous_laplacian(const ParticleView &p, int i, double out[3],
@@ -276,6 +282,7 @@ class Projection {
   std::vector<int> include_;
   std::vector<int> list_rows_;   // local particles that get a neighbour list
   std::vector<double> column_;       // global PPE row of each local+ghost particle, -1 if none
+  std::vector<double> surface_value_;   // Dirichlet value of each local+ghost surface particle
   std::vector<double> shift_buf_;    // correction displacement, 3 per particle
   std::vector<double *> shift_rows_;
   std::vector<double> accel_;        // explicit-stage acceleration, 3 per local particle
