@@ -82,6 +82,7 @@ class FixMPSSolid : public Fix {
   struct Sphere {
     double x[3], v[3], omega[3];
     double radius, mass, rho;
+    double rho_wet;   // Model 3: mass over the water volume it overlaps
   };
   struct Overlap {
     int atom, sphere;
@@ -91,6 +92,8 @@ class FixMPSSolid : public Fix {
   void check_spheres();
   void gather_spheres();
   void find_overlaps();
+  void wetted_densities();
+  void hold_mixture(double dt_mps);
 
   FixMPS *fluid_ = nullptr;
   std::string fluid_id_;

@@ -147,6 +147,24 @@ void FixMPSSolid::find_overlaps()
   }
 }
 
+// Model 3: each sphere's mass over the water volume it overlaps,
+// M_h / sum_j eps_hj l0^d, the density its mixture particles carry
+// (doc/coupling.md, "Model 3 at rest"); rho_s when the sphere is under water
+// and overlaps none
+void FixMPSSolid::wetted_densities()
+{
+  const int dim = domain->dimension, n = bodies_.count();
+  const double cell = std::pow(fluid_->l0(), dim) * slab_depth();
+  std::vector<double> mine(n, 0.0), all(n, 0.0);
+  for (const Overlap &o : overlaps_)
+    if (o.atom < atom->nlocal) mine[o.sphere] += o.eps * cell;
+  MPI_Allreduce(mine.data(), all.data(), n, MPI_DOUBLE, MPI_SUM, world);
+  for (int b = 0; b < n; ++b) {
+    Sphere &s = spheres_[b];
+    s.rho_wet = all[b] > 0.0 ? s.mass / all[b] : s.rho;
+  }
+}
+
 void FixMPSSolid::exchange_momentum(double dt_mps, std::vector<double> &viscosity)
 {
   const double t0 = MPI_Wtime();
@@ -156,6 +174,7 @@ void FixMPSSolid::exchange_momentum(double dt_mps, std::vector<double> &viscosit
   mixture_valid_ = false;   // the atoms' indices may change from here on
   gather_spheres();
   find_overlaps();
+  if (model_ == 3) wetted_densities();
 
   // the exchange sums over owned water, then over ranks
   std::vector<mps::SphereExchange> ex(n);
@@ -202,7 +221,7 @@ void FixMPSSolid::exchange_momentum(double dt_mps, std::vector<double> &viscosit
       mps::rigid_velocity(&v_new[3 * o.sphere], &w_new[3 * o.sphere], o.q, target);
       for (int c = 0; c < dim; ++c) du[c] += o.eps * (target[c] - atom->v[i][c]);
       eps += o.eps;
-      rho_s += o.eps * spheres_[o.sphere].rho;
+      rho_s += o.eps * spheres_[o.sphere].rho_wet;
     }
     for (int c = 0; c < dim; ++c) atom->v[i][c] += du[c];
     if (i >= atom->nlocal) continue;
@@ -211,6 +230,7 @@ void FixMPSSolid::exchange_momentum(double dt_mps, std::vector<double> &viscosit
       viscosity[i] = mixture(eps, eps * mu_s, mu_l) / mixture(eps, rho_s, rho_l);
   }
   MPI_Allreduce(impulse, &diagnostics_[D_WATER], 3, MPI_DOUBLE, MPI_SUM, world);
+  if (model3) hold_mixture(dt_mps);
 
   // the spheres' opposite impulse, as a force held over the MPS step
   for (int i = 0; i < atom->nlocal; ++i) {
@@ -226,11 +246,39 @@ void FixMPSSolid::exchange_momentum(double dt_mps, std::vector<double> &viscosit
   fluid_->add_coupling_time(MPI_Wtime() - t0);
 }
 
+// Model 3: the forces the host gave each sphere besides the water's and
+// gravity (contacts, walls, a setforce) act on the solid share of its mixture
+// particles too, eps rho_wet / rho_mix of their velocity, so that a sphere
+// the floor holds also holds the water it is mixed with (doc/coupling.md,
+// "Model 3 at rest"); from the body table of the last host step
+void FixMPSSolid::hold_mixture(double dt_mps)
+{
+  if (table_.empty()) return;
+  const int dim = domain->dimension;
+  const double rho_l = fluid_->fluid_density();
+  for (size_t k = 0; k < overlaps_.size();) {
+    const int i = overlaps_[k].atom;
+    double eps = 0.0, rho_s = 0.0, push[3] = {0.0, 0.0, 0.0};
+    for (; k < overlaps_.size() && overlaps_[k].atom == i; ++k) {
+      const Overlap &o = overlaps_[k];
+      const Sphere &s = spheres_[o.sphere];
+      const double *t = &table_[static_cast<size_t>(o.sphere) * mps::BODY_COLUMNS];
+      eps += o.eps;
+      rho_s += o.eps * s.rho_wet;
+      for (int c = 0; c < dim; ++c) push[c] += o.eps * s.rho_wet * t[mps::BODY_FCONTACT + c] / s.mass;
+    }
+    const double rho_mix = mixture(eps, rho_s, rho_l);
+    const double share = eps > 1.0 ? 1.0 / eps : 1.0;
+    for (int c = 0; c < dim; ++c) atom->v[i][c] += dt_mps * share * push[c] / rho_mix;
+  }
+}
+
 void FixMPSSolid::before_projection()
 {
   const double t0 = MPI_Wtime();
   gather_spheres();
   find_overlaps();
+  if (model_ == 3) wetted_densities();
   ustar_.clear();
   for (const Overlap &o : overlaps_)
     if (o.atom < atom->nlocal)
@@ -243,7 +291,7 @@ void FixMPSSolid::before_projection()
     std::vector<double> eps(nall, 0.0), rho_s(nall, 0.0);
     for (const Overlap &o : overlaps_) {
       eps[o.atom] += o.eps;
-      rho_s[o.atom] += o.eps * spheres_[o.sphere].rho;
+      rho_s[o.atom] += o.eps * spheres_[o.sphere].rho_wet;
     }
     for (int i = 0; i < nall; ++i)
       if (eps[i] > 0.0) rho_mix_[i] = mixture(eps[i], rho_s[i], rho_l);
@@ -276,7 +324,7 @@ void FixMPSSolid::after_projection(double dt_mps)
   size_t k = 0;
   for (const Overlap &o : overlaps_) {
     if (o.atom >= atom->nlocal) continue;
-    const double m = (model_ == 3 ? spheres_[o.sphere].rho : rho_l) * cell;
+    const double m = (model_ == 3 ? spheres_[o.sphere].rho_wet : rho_l) * cell;
     double f[3] = {0.0, 0.0, 0.0};
     for (int c = 0; c < dim; ++c) f[c] = o.eps * m * (atom->v[o.atom][c] - ustar_[3 * k + c]) / dt_mps;
     ++k;
