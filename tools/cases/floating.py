@@ -1,0 +1,173 @@
+"""floating: a body lighter than water floating in a still tank, DEM-MPS
+Models 1-4 (--set model=1..4), a disc or a square box (--set shape=disc|box),
+of density ratio --set density_ratio=R (0 < R < 1), d / l0 = --set
+d_over_l0=N; --set offset=F releases it F d above its draft (heave).
+examples/floating/README.md.
+
+Metrics:
+  draft_archimedes   the draft at which the body's weight equals the weight of
+                     the water it displaces, from its own cells (the body's
+                     lattice points' squares of side l0; the exact disc for
+                     Models 2 and 3), m
+  draft              the water level minus the body's bottom, mean over the
+                     second half of the run, m.  The level is the mean, over
+                     the lattice columns farther than d from the body's
+                     centre, of the highest water particle plus l0/2
+  draft_rel_err      draft / draft_archimedes - 1
+  drift_l0           the largest horizontal excursion of the body's centre, in l0
+  heave_period       the period of the body's vertical oscillation about its
+                     mean (zero crossings over the run), s; None without two
+  heave_period_ref   the natural heave period of linear potential flow,
+                     2 pi sqrt((m + a33) / (rho g B)), for the half-immersed
+                     disc (density ratio 0.5) only: waterline beam B = d, and
+                     the added mass a33 = rho pi d^2 / 8 of a half-immersed
+                     circular cylinder in the high-frequency (rigid free
+                     surface) limit (Korotkin 2009, Added Masses of Ship
+                     Structures, section 5.5); None otherwise
+  heave_period_rel_err  heave_period / heave_period_ref - 1
+  heave_decay        the ratio of successive heave amplitudes (peak to peak)
+"""
+import math
+import os
+
+import mpsdem_run as R
+
+D, RHO, G, LENGTH = 0.04, 1000.0, 9.81, 0.3
+SPHERES = (2, 3)
+
+
+def variables(quick):
+    # the quick variant: 2 s at d = 8 l0 (l0 = 5 mm)
+    return {"t_end": 2.0 if quick else 4.0, "d_over_l0": 8, "default_scheme": "MPS-HS-HL-ECS-GC-DS",
+            "default_kernel": "wendland"}
+
+
+def check(variables_):
+    """Bad settings, before anything runs: an error message, or None."""
+    try:
+        ratio = float(variables_.get("density_ratio", 0.5))
+    except ValueError:
+        return "density_ratio must be a number between 0 and 1, e.g. --set density_ratio=0.5"
+    if not 0.0 < ratio < 1.0:
+        return (f"density_ratio {ratio:g} does not float: give 0 < density_ratio < 1 "
+                "(the body's density over the water's), e.g. --set density_ratio=0.5")
+    model = int(float(variables_.get("model", 1)))
+    if model not in (1, 2, 3, 4):
+        return f"model {model}: the DEM-MPS models are 1, 2, 3 and 4"
+    shape = variables_.get("shape", "disc")
+    if shape not in ("disc", "box"):
+        return f"shape '{shape}': give --set shape=disc or --set shape=box"
+    if shape == "box" and model in SPHERES:
+        return "models 2 and 3 couple host spheres: a box needs model 1 or 4 (--set shape=disc)"
+    return None
+
+
+def submerged_area(cells, l0, level):
+    """Area of the squares of side l0 centred at cells' heights below level."""
+    return sum(l0 * min(max(level - (y - 0.5 * l0), 0.0), l0) for y in cells)
+
+
+def segment_area(radius, h):
+    """Area of a disc of this radius below a line h above its lowest point."""
+    c = min(max(h - radius, -radius), radius)
+    return radius * radius * math.acos(-c / radius) + c * math.sqrt(radius * radius - c * c)
+
+
+def archimedes_draft(area_below, area_needed, top):
+    """The depth below which area_below(depth) = area_needed, by bisection."""
+    lo, hi = 0.0, top
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if area_below(mid) < area_needed else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+def levels(path, l0, x_body):
+    """{step: water level} from the water dump (see the module's doc)."""
+    out = {}
+    for step, cols in R.read_dump_steps(path):
+        top = {}
+        for x, y in zip(cols["x"], cols["y"]):
+            k = int(math.floor(x / l0))
+            if abs((k + 0.5) * l0 - x_body) > D:
+                top[k] = max(top.get(k, -1e9), y)
+        if top:
+            out[step] = sum(top.values()) / len(top) + 0.5 * l0
+    return out
+
+
+def crossings(ts, ys):
+    """Times where ys crosses zero upwards, linearly interpolated."""
+    return [ts[k] - ys[k] * (ts[k + 1] - ts[k]) / (ys[k + 1] - ys[k])
+            for k in range(len(ys) - 1) if ys[k] < 0.0 <= ys[k + 1]]
+
+
+def metrics(rundir, variables_, log):
+    ratio = float(variables_.get("density_ratio", 0.5))
+    model = int(float(variables_.get("model", 1)))
+    shape = variables_.get("shape", "disc")
+    l0 = D / float(variables_["d_over_l0"])
+    dt = float(variables_.get("dt", 0.1 * l0 / 0.5))
+    t_end = float(variables_["t_end"])
+    m = {"model": model, "shape": shape, "density_ratio": ratio, "d_over_l0": D / l0}
+    rows = R.read_ave_time(os.path.join(rundir, "series.dat"))
+    if not rows or rows[-1][0] * dt < t_end - 0.02:   # the run did not reach its end
+        return m
+    x0, y0 = rows[0][1], rows[0][2]
+    # the body at the start: its bottom and the depth that carries its weight
+    body = R.read_dump_steps(os.path.join(rundir, "body.dump"))[0][1]
+    if model in SPHERES:
+        radius = 0.5 * D
+        bottom0 = y0 - radius
+        need = ratio * math.pi * radius * radius
+        draft_a = archimedes_draft(lambda h: segment_area(radius, h), need, 2.0 * radius)
+    else:
+        cells = [y for y, t in zip(body["y"], body["type"]) if int(t) == 4]
+        bottom0 = min(cells) - 0.5 * l0
+        need = ratio * len(cells) * l0 * l0
+        top = max(cells) + 0.5 * l0 - bottom0
+        draft_a = archimedes_draft(lambda h: submerged_area(cells, l0, bottom0 + h), need, top)
+    below = y0 - bottom0   # the centre of mass above the bottom
+    level = levels(os.path.join(rundir, "water.dump"), l0, x0)
+    by_step = {int(r[0]): r for r in rows}
+    drafts = [level[s] - (by_step[s][2] - below) for s in sorted(level)
+              if s in by_step and s * dt >= 0.5 * t_end]
+    if not drafts:
+        return m
+    m["draft_archimedes"] = draft_a
+    m["draft"] = sum(drafts) / len(drafts)
+    m["draft_rel_err"] = m["draft"] / draft_a - 1.0
+    m["drift_l0"] = max(abs(r[1] - x0) for r in rows) / l0
+    # heave: oscillation of the centre about its mean over the run
+    ts = [r[0] * dt for r in rows]
+    mean = sum(r[2] for r in rows) / len(rows)
+    up = crossings(ts, [r[2] - mean for r in rows])
+    m["heave_period"] = (up[-1] - up[0]) / (len(up) - 1) if len(up) >= 2 else None
+    ref = None
+    if shape == "disc" and abs(ratio - 0.5) < 1e-9:
+        mass = ratio * RHO * math.pi * D * D / 4.0
+        added = RHO * math.pi * D * D / 8.0
+        ref = 2.0 * math.pi * math.sqrt((mass + added) / (RHO * G * D))
+    m["heave_period_ref"] = ref
+    m["heave_period_rel_err"] = (m["heave_period"] / ref - 1.0
+                                 if ref and m["heave_period"] else None)
+    peaks = []
+    for a, b in zip(up, up[1:]):
+        window = [r[2] for r, t in zip(rows, ts) if a <= t < b]
+        if window:
+            peaks.append(max(window) - min(window))
+    m["heave_decay"] = (sum(q / p for p, q in zip(peaks, peaks[1:])) / (len(peaks) - 1)
+                        if len(peaks) >= 2 and all(p > 0 for p in peaks) else None)
+    return m
+
+
+def accept(m, quick):
+    # BENCHMARKS-style acceptance of the issue: the draft within 2 % of the
+    # Archimedes draft, and a drift under 0.5 l0 (quick: 1 l0 over 2 s)
+    if m.get("draft_rel_err") is None:
+        return False
+    return abs(m["draft_rel_err"]) <= 0.02 and m["drift_l0"] < (1.0 if quick else 0.5)
+
+
+CASES = {"floating": ("in.floating", variables, metrics, accept)}
+CHECKS = {"floating": check}
