@@ -19,7 +19,7 @@ water, part 1").
                            force (hydro_force); summed over the body it is the
                            body's force of the per-body table, zero elsewhere
   check.py model4 HOST     the same body with a contact sphere (Model 4) and
-                           the density-gradient PPE: it sinks like the Model 1 body
+                           its contact sphere: it sinks like the Model 1 body
 """
 import math
 import os

@@ -16,14 +16,19 @@ Metrics:
   draft_rel_err      draft / draft_archimedes - 1
   drift_l0           the largest horizontal excursion of the body's centre, in l0
   heave_period       the period of the body's vertical oscillation about its
-                     mean (zero crossings over the run), s; None without two
+                     final mean, from its upward zero crossings before the
+                     waves it radiates come back from the tank's ends
+                     (2 (length/2 - d/2) / sqrt(g h)), s; None without two
   heave_period_ref   the natural heave period of linear potential flow,
                      2 pi sqrt((m + a33) / (rho g B)), for the half-immersed
-                     disc (density ratio 0.5) only: waterline beam B = d, and
-                     the added mass a33 = rho pi d^2 / 8 of a half-immersed
-                     circular cylinder in the high-frequency (rigid free
-                     surface) limit (Korotkin 2009, Added Masses of Ship
-                     Structures, section 5.5); None otherwise
+                     disc (density ratio 0.5) only: m the body's mass and B
+                     its waterline beam from its own cells (d for Models 2
+                     and 3), a33 = rho pi B^2 / 8 the added mass of a
+                     half-immersed circular cylinder of that beam in the
+                     high-frequency (rigid free surface) limit (Korotkin
+                     2009, Added Masses of Ship Structures, section 5.5);
+                     None otherwise.  An estimate: the added mass at the
+                     heave frequency is not the high-frequency one
   heave_period_rel_err  heave_period / heave_period_ref - 1
   heave_decay        the ratio of successive heave amplitudes (peak to peak)
 """
@@ -32,7 +37,7 @@ import os
 
 import mpsdem_run as R
 
-D, RHO, G, LENGTH = 0.04, 1000.0, 9.81, 0.3
+D, RHO, G, DEPTH = 0.04, 1000.0, 9.81, 0.12
 SPHERES = (2, 3)
 
 
@@ -121,12 +126,17 @@ def metrics(rundir, variables_, log):
         bottom0 = y0 - radius
         need = ratio * math.pi * radius * radius
         draft_a = archimedes_draft(lambda h: segment_area(radius, h), need, 2.0 * radius)
+        beam, mass = D, need * RHO
     else:
         cells = [y for y, t in zip(body["y"], body["type"]) if int(t) == 4]
         bottom0 = min(cells) - 0.5 * l0
         need = ratio * len(cells) * l0 * l0
         top = max(cells) + 0.5 * l0 - bottom0
         draft_a = archimedes_draft(lambda h: submerged_area(cells, l0, bottom0 + h), need, top)
+        # the row of cells just below the waterline
+        waterline = bottom0 + draft_a - 0.25 * l0
+        beam = l0 * sum(1 for y in cells if abs(y - waterline) < 0.5 * l0)
+        mass = need * RHO
     below = y0 - bottom0   # the centre of mass above the bottom
     level = levels(os.path.join(rundir, "water.dump"), l0, x0)
     by_step = {int(r[0]): r for r in rows}
@@ -138,19 +148,24 @@ def metrics(rundir, variables_, log):
     m["draft"] = sum(drafts) / len(drafts)
     m["draft_rel_err"] = m["draft"] / draft_a - 1.0
     m["drift_l0"] = max(abs(r[1] - x0) for r in rows) / l0
-    # heave: oscillation of the centre about its mean over the run
-    ts = [r[0] * dt for r in rows]
-    mean = sum(r[2] for r in rows) / len(rows)
-    up = crossings(ts, [r[2] - mean for r in rows])
+    # heave: oscillation of the centre about its final mean, until the
+    # waves it radiates return from the ends of the tank
+    length = float(variables_.get("length", 0.3))
+    t_back = 2.0 * (0.5 * length - 0.5 * D) / math.sqrt(G * DEPTH)
+    late = [r[2] for r in rows if r[0] * dt >= 0.5 * t_end]
+    mean = sum(late) / len(late)
+    early = [r for r in rows if r[0] * dt <= t_back]
+    ts = [r[0] * dt for r in early]
+    up = crossings(ts, [r[2] - mean for r in early])
     m["heave_period"] = (up[-1] - up[0]) / (len(up) - 1) if len(up) >= 2 else None
     ref = None
-    if shape == "disc" and abs(ratio - 0.5) < 1e-9:
-        mass = ratio * RHO * math.pi * D * D / 4.0
-        added = RHO * math.pi * D * D / 8.0
-        ref = 2.0 * math.pi * math.sqrt((mass + added) / (RHO * G * D))
+    if shape == "disc" and abs(ratio - 0.5) < 1e-9 and beam > 0.0:
+        added = RHO * math.pi * beam * beam / 8.0
+        ref = 2.0 * math.pi * math.sqrt((mass + added) / (RHO * G * beam))
     m["heave_period_ref"] = ref
     m["heave_period_rel_err"] = (m["heave_period"] / ref - 1.0
                                  if ref and m["heave_period"] else None)
+    rows = early
     peaks = []
     for a, b in zip(up, up[1:]):
         window = [r[2] for r, t in zip(rows, ts) if a <= t < b]
