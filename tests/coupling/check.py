@@ -18,8 +18,8 @@ water, part 1").
   check.py dump HOST       dump mps/h5 carries each solid atom's hydrodynamic
                            force (hydro_force); summed over the body it is the
                            body's force of the per-body table, zero elsewhere
-  check.py model4 HOST     the same body with a contact sphere (Model 4) and
-                           its contact sphere: it sinks like the Model 1 body
+  check.py model4 HOST     the same body with a contact sphere (Model 4): it
+                           sinks like the Model 1 body
 """
 import math
 import os
