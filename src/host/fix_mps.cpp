@@ -186,7 +186,6 @@ void FixMPS::parse_arguments(int narg, char **arg)
   });
   kw.add("rho/atom", 0, [&](char **) { rho_per_atom_ = true; });   // from mass and radius
   kw.add("ppe_density", 1, [&](char **v) {
-    density_form_given_ = true;
     const mps::DensityForm forms[] = {mps::DensityForm::MEAN, mps::DensityForm::ROW,
                                       mps::DensityForm::GRADIENT};
     cfg_.density_form = forms[kw.choice("ppe_density", v[0], {"mean", "row", "gradient"},
@@ -581,17 +580,6 @@ void FixMPS::attach(FixMPSSolid *solid)
     if (comm->me == 0) {
       const char *msg = "fix mps: surface_pressure extrapolated for the solids (the free surface "
                         "half a spacing beyond the surface particles)\n";
-      if (screen) fputs(msg, screen);
-      if (logfile) fputs(msg, logfile);
-    }
-  }
-  // Model 4's PPE carries the density-gradient term (eq. 3.2.64)
-  if (solid->model() == 4 && !density_form_given_) {
-    cfg_.density_form = mps::DensityForm::GRADIENT;
-    projection_->set_density_form(cfg_.density_form);
-    if (comm->me == 0) {
-      const char *msg = "fix mps: PPE density form gradient (eq. 3.2.64, nonsymmetric, BiCGStab) "
-                        "for the Model 4 solids\n";
       if (screen) fputs(msg, screen);
       if (logfile) fputs(msg, logfile);
     }

@@ -94,7 +94,6 @@ class FixMPS : public Fix, public mps::Exchange {
   std::string petsc_options_;
   int every_ = 1;
   bool dummy_pressure_given_ = false;
-  bool density_form_given_ = false;
   bool surface_pressure_given_ = false;
   std::vector<class FixMPSSolid *> solids_;
   std::vector<double> solid_shift_, solid_velocity_;   // the solids' predictor, 3 per local atom

@@ -1,8 +1,9 @@
 """floating: a body lighter than water floating in a still tank, DEM-MPS
-Models 1-4 (--set model=1..4), a disc or a square box (--set shape=disc|box),
-of density ratio --set density_ratio=R (0 < R < 1), d / l0 = --set
-d_over_l0=N; --set offset=F releases it F d above its draft (heave).
-examples/floating/README.md.
+Models 1-4 (--set model=1..4), a disc or a box d wide and d/2 high (--set
+shape=disc|box), of density ratio --set density_ratio=R, d / l0 = --set
+d_over_l0=N; --set offset=F releases it F d above its draft (heave).  With
+R > 1 (Models 3 and 4) the body rests on the floor on a host contact (--set
+every=N DEM steps per MPS step).  examples/floating/README.md.
 
 Metrics:
   draft_archimedes   the draft at which the body's weight equals the weight of
@@ -31,6 +32,10 @@ Metrics:
                      heave frequency is not the high-frequency one
   heave_period_rel_err  heave_period / heave_period_ref - 1
   heave_decay        the ratio of successive heave amplitudes (peak to peak)
+  contact_rel_err    (resting, R > 1) the contacts' vertical force on the body,
+                     mean over the second half of the run, over its weight in
+                     water (M - rho V) g, minus 1; V the cells the water sees
+                     (clusters) or the disc (Models 2 and 3)
 """
 import math
 import os
@@ -53,12 +58,14 @@ def check(variables_):
         ratio = float(variables_.get("density_ratio", 0.5))
     except ValueError:
         return "density_ratio must be a number between 0 and 1, e.g. --set density_ratio=0.5"
-    if not 0.0 < ratio < 1.0:
-        return (f"density_ratio {ratio:g} does not float: give 0 < density_ratio < 1 "
-                "(the body's density over the water's), e.g. --set density_ratio=0.5")
+    if ratio <= 0.0:
+        return (f"density_ratio {ratio:g}: give the body's density over the water's, a positive "
+                "number (below 1 it floats, above 1 it rests on the floor), e.g. --set density_ratio=0.5")
     model = int(float(variables_.get("model", 1)))
     if model not in (1, 2, 3, 4):
         return f"model {model}: the DEM-MPS models are 1, 2, 3 and 4"
+    if ratio > 1.0 and model not in (3, 4):
+        return "a body heavier than water rests on a host contact: use model 3 or 4"
     shape = variables_.get("shape", "disc")
     if shape not in ("disc", "box"):
         return f"shape '{shape}': give --set shape=disc or --set shape=box"
@@ -107,12 +114,27 @@ def crossings(ts, ys):
             for k in range(len(ys) - 1) if ys[k] < 0.0 <= ys[k + 1]]
 
 
+def resting_metrics(m, rows, body, model, l0, dt, t_end):
+    """A body on the floor: its contacts against its weight in water."""
+    cells = [t for t in body["type"] if int(t) == 4]
+    volume = math.pi * D * D / 4.0 if model in SPHERES else len(cells) * l0 * l0
+    mass = sum(body["mass"])
+    weight = (mass - RHO * volume) * G
+    late = [r[5] for r in rows if r[0] * dt >= 0.5 * t_end]
+    m["contact_force"] = sum(late) / len(late)
+    m["submerged_weight"] = weight
+    m["contact_rel_err"] = m["contact_force"] / weight - 1.0
+    m["drift_l0"] = max(abs(r[1] - rows[0][1]) for r in rows) / l0
+    m["max_speed"] = max(math.hypot(r[3], r[4]) for r in rows if r[0] * dt >= 0.5 * t_end)
+    return m
+
+
 def metrics(rundir, variables_, log):
     ratio = float(variables_.get("density_ratio", 0.5))
     model = int(float(variables_.get("model", 1)))
     shape = variables_.get("shape", "disc")
     l0 = D / float(variables_["d_over_l0"])
-    dt = float(variables_.get("dt", 0.1 * l0 / 0.5))
+    dt = float(variables_.get("dt_mps", 0.1 * l0 / 0.5)) / float(variables_.get("every", 1))
     t_end = float(variables_["t_end"])
     m = {"model": model, "shape": shape, "density_ratio": ratio, "d_over_l0": D / l0}
     rows = R.read_ave_time(os.path.join(rundir, "series.dat"))
@@ -121,6 +143,8 @@ def metrics(rundir, variables_, log):
     x0, y0 = rows[0][1], rows[0][2]
     # the body at the start: its bottom and the depth that carries its weight
     body = R.read_dump_steps(os.path.join(rundir, "body.dump"))[0][1]
+    if ratio > 1.0:
+        return resting_metrics(m, rows, body, model, l0, dt, t_end)
     if model in SPHERES:
         radius = 0.5 * D
         bottom0 = y0 - radius
@@ -177,8 +201,11 @@ def metrics(rundir, variables_, log):
 
 
 def accept(m, quick):
-    # BENCHMARKS-style acceptance of the issue: the draft within 2 % of the
-    # Archimedes draft, and a drift under 0.5 l0 (quick: 1 l0 over 2 s)
+    # the issue's acceptance: the draft within 2 % of the Archimedes draft and
+    # a drift under 0.5 l0 (quick: 1 l0 over 2 s); resting, the contact within
+    # 2 % of the weight in water
+    if m.get("contact_rel_err") is not None:
+        return abs(m["contact_rel_err"]) <= 0.02
     if m.get("draft_rel_err") is None:
         return False
     return abs(m["draft_rel_err"]) <= 0.02 and m["drift_l0"] < (1.0 if quick else 0.5)
