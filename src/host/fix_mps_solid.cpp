@@ -509,6 +509,17 @@ void FixMPSSolid::end_of_step()
 {
   if (in_ppe() && update->ntimestep % fluid_->every() == 0) record_window_start();
   update_bodies();
+  if (model_ == 3) {   // the contacts' force over the window, for the mixture (hold_mixture)
+    const int nbody = bodies_.count();
+    if (static_cast<int>(held_contact_.size()) != 3 * nbody) {
+      held_contact_.assign(3 * nbody, 0.0);
+      held_steps_ = 0;
+    }
+    for (int b = 0; b < nbody; ++b)
+      for (int c = 0; c < 3; ++c)
+        held_contact_[3 * b + c] += table_[static_cast<size_t>(b) * mps::BODY_COLUMNS + mps::BODY_FCONTACT + c];
+    ++held_steps_;
+  }
 }
 
 // the per-body table from the atoms as the host has them at the end of the step

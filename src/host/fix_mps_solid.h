@@ -123,6 +123,10 @@ class FixMPSSolid : public Fix {
   std::vector<double> rho_mix_;     // per local+ghost atom, valid in the projection
   bool mixture_valid_ = false;
   std::vector<double> ustar_;       // u* of each local overlap's atom, 3 per overlap
+  // Model 3: the contacts' force on each sphere summed over the host steps
+  // since the last MPS step, and their number
+  std::vector<double> held_contact_;
+  int held_steps_ = 0;
   double mu_solid_ = -1.0;          // Model 3's solid viscosity, < 0: the water's
   // 2D: the depth of the slab the plane stands for (the MPS masses are
   // rho l0^2 depth, a disc's rho pi r^2 depth); 1 in 3D

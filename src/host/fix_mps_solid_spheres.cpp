@@ -159,9 +159,16 @@ void FixMPSSolid::wetted_densities()
   for (const Overlap &o : overlaps_)
     if (o.atom < atom->nlocal) mine[o.sphere] += o.eps * cell;
   MPI_Allreduce(mine.data(), all.data(), n, MPI_DOUBLE, MPI_SUM, world);
+  const double rho_l = fluid_->fluid_density();
   for (int b = 0; b < n; ++b) {
     Sphere &s = spheres_[b];
-    s.rho_wet = all[b] > 0.0 ? s.mass / all[b] : s.rho;
+    // at most the heavier of the two densities: a sphere that barely touches
+    // the water would otherwise hand its whole mass to a sliver of a cell
+    // (and no lighter than rho_s: the sum exceeds the sphere's volume only
+    // where the water is compressed, a sphere under water is rho_s exactly)
+    const double volume = mps::sphere_volume(s.radius, dim) * slab_depth();
+    s.rho_wet = all[b] > 0.0 ? std::min(s.mass / std::min(all[b], volume), std::max(s.rho, rho_l))
+                             : s.rho;
   }
 }
 
@@ -250,10 +257,11 @@ void FixMPSSolid::exchange_momentum(double dt_mps, std::vector<double> &viscosit
 // gravity (contacts, walls, a setforce) act on the solid share of its mixture
 // particles too, eps rho_wet / rho_mix of their velocity, so that a sphere
 // the floor holds also holds the water it is mixed with (doc/coupling.md,
-// "Model 3 at rest"); from the body table of the last host step
+// "Model 3 at rest"); their mean over the host steps since the last MPS step
 void FixMPSSolid::hold_mixture(double dt_mps)
 {
-  if (table_.empty()) return;
+  const int nbody = bodies_.count();
+  if (held_steps_ == 0 || static_cast<int>(held_contact_.size()) != 3 * nbody) return;
   const int dim = domain->dimension;
   const double rho_l = fluid_->fluid_density();
   for (size_t k = 0; k < overlaps_.size();) {
@@ -262,15 +270,17 @@ void FixMPSSolid::hold_mixture(double dt_mps)
     for (; k < overlaps_.size() && overlaps_[k].atom == i; ++k) {
       const Overlap &o = overlaps_[k];
       const Sphere &s = spheres_[o.sphere];
-      const double *t = &table_[static_cast<size_t>(o.sphere) * mps::BODY_COLUMNS];
+      const double *fc = &held_contact_[3 * static_cast<size_t>(o.sphere)];
       eps += o.eps;
       rho_s += o.eps * s.rho_wet;
-      for (int c = 0; c < dim; ++c) push[c] += o.eps * s.rho_wet * t[mps::BODY_FCONTACT + c] / s.mass;
+      for (int c = 0; c < dim; ++c) push[c] += o.eps * s.rho_wet * fc[c] / (held_steps_ * s.mass);
     }
     const double rho_mix = mixture(eps, rho_s, rho_l);
     const double share = eps > 1.0 ? 1.0 / eps : 1.0;
     for (int c = 0; c < dim; ++c) atom->v[i][c] += dt_mps * share * push[c] / rho_mix;
   }
+  std::fill(held_contact_.begin(), held_contact_.end(), 0.0);
+  held_steps_ = 0;
 }
 
 void FixMPSSolid::before_projection()
