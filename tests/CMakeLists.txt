@@ -179,3 +179,27 @@ list(APPEND MPSDEM_SPHERE_TESTS spheres_momentum_np2_lammps spheres_neutral_mode
   spheres_neutral_model3_liggghts spheres_sinking_lammps spheres_periodic_np2_lammps
   spheres_periodic_liggghts)
 set_tests_properties(${MPSDEM_SPHERE_TESTS} PROPERTIES ENVIRONMENT "${MPSDEM_ENV}" TIMEOUT 600)
+# forces on solids at rest (examples/floating): floating bodies at their
+# Archimedes draft, the draft's error falling with l0, a body resting on the
+# floor loading it with its weight in water, bad settings of the case
+set(MPSDEM_FLOAT_DRAFTS "lammps 1 disc 0.5" "lammps 1 box 0.25" "lammps 4 disc 0.25" "lammps 4 box 0.25"
+  "lammps 2 disc 0.75" "lammps 3 disc 0.75" "liggghts 1 disc 0.5" "liggghts 3 disc 0.75")
+foreach(spec ${MPSDEM_FLOAT_DRAFTS})
+  string(REPLACE " " ";" args "${spec}")
+  string(REPLACE " " "_" name "${spec}")
+  add_test(NAME floating_draft_${name} COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/floating/check.py draft ${args})
+  list(APPEND MPSDEM_FLOAT_TESTS floating_draft_${name})
+endforeach()
+foreach(model 1 3)
+  add_test(NAME floating_converge_model${model}
+           COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/floating/check.py converge lammps ${model} disc 0.5)
+  list(APPEND MPSDEM_FLOAT_TESTS floating_converge_model${model})
+endforeach()
+foreach(host lammps liggghts)
+  add_test(NAME floating_resting_model4_${host}
+           COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/floating/check.py resting ${host} 4)
+  list(APPEND MPSDEM_FLOAT_TESTS floating_resting_model4_${host})
+endforeach()
+add_test(NAME floating_bad COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/floating/check.py bad)
+list(APPEND MPSDEM_FLOAT_TESTS floating_bad)
+set_tests_properties(${MPSDEM_FLOAT_TESTS} PROPERTIES ENVIRONMENT "${MPSDEM_ENV}" TIMEOUT 900)
