@@ -103,8 +103,19 @@ static PetscErrorCode destroy_csr(void *arrays)
 
 PressureSolver::PressureSolver(MPI_Comm comm, double rtol, int max_iterations, int reuse_steps,
                                long icc_below)
-    : comm_(comm), rtol_(rtol), max_iterations_(max_iterations), reuse_steps_(reuse_steps),
-      icc_below_(icc_below), impl_(new Impl)
+    : PressureSolver(comm, [&] {
+        SolverOptions o;
+        o.rtol = rtol;
+        o.max_iterations = max_iterations;
+        o.reuse_steps = reuse_steps;
+        o.icc_below = icc_below;
+        return o;
+      }())
+{
+}
+
+PressureSolver::PressureSolver(MPI_Comm comm, const SolverOptions &options)
+    : comm_(comm), opt_(options), impl_(new Impl)
 {
   create_ksp(-1);
 }
@@ -115,15 +126,17 @@ void PressureSolver::create_ksp(long global_rows)
 {
   if (impl_->ksp) KSPDestroy(&impl_->ksp);
   check(KSPCreate(comm_, &impl_->ksp), "KSPCreate");
-  check(KSPSetOptionsPrefix(impl_->ksp, "mps_"), "KSPSetOptionsPrefix");
+  check(KSPSetOptionsPrefix(impl_->ksp, opt_.prefix.c_str()), "KSPSetOptionsPrefix");
   // CG needs a symmetric matrix; BiCGStab takes any (DESIGN.md, step 4)
   check(KSPSetType(impl_->ksp, symmetric_ ? KSPCG : KSPBCGS), "KSPSetType");
   PC pc;
   check(KSPGetPC(impl_->ksp, &pc), "KSPGetPC");
-  const bool small = global_rows >= 0 && global_rows < icc_below_;
+  const bool small = global_rows >= 0 && global_rows < opt_.icc_below;
   int ranks = 1;
   MPI_Comm_size(comm_, &ranks);
-  if (!small) {
+  if (!opt_.pc.empty()) {
+    check(PCSetType(pc, opt_.pc.c_str()), "PCSetType");
+  } else if (!small) {
     check(PCSetType(pc, PCGAMG), "PCSetType");
   } else if (ranks == 1) {
     // ICC needs a symmetric matrix; ILU(1) takes the nonsymmetric ones
@@ -136,24 +149,25 @@ void PressureSolver::create_ksp(long global_rows)
     // set-up: given as defaults that -mps_sub_pc_* on the command line keeps
     check(PCSetType(pc, PCBJACOBI), "PCSetType");
     PetscBool given = PETSC_FALSE;
-    PetscOptionsHasName(nullptr, "mps_", "-sub_pc_type", &given);
+    check(PetscOptionsHasName(nullptr, opt_.prefix.c_str(), "-sub_pc_type", &given),
+          "PetscOptionsHasName");
     if (!given) {
-      check(PetscOptionsSetValue(nullptr, "-mps_sub_pc_type", symmetric_ ? "icc" : "ilu"),
+      check(PetscOptionsSetValue(nullptr, option("sub_pc_type").c_str(), symmetric_ ? "icc" : "ilu"),
             "PetscOptionsSetValue");
-      check(PetscOptionsSetValue(nullptr, "-mps_sub_pc_factor_levels", "1"),
+      check(PetscOptionsSetValue(nullptr, option("sub_pc_factor_levels").c_str(), "1"),
             "PetscOptionsSetValue");
-      check(PetscOptionsSetValue(nullptr, "-mps_sub_pc_factor_mat_ordering_type", "rcm"),
+      check(PetscOptionsSetValue(nullptr, option("sub_pc_factor_mat_ordering_type").c_str(), "rcm"),
             "PetscOptionsSetValue");
     }
   }
-  check(KSPSetTolerances(impl_->ksp, rtol_, 1e-50, PETSC_DEFAULT, max_iterations_),
+  check(KSPSetTolerances(impl_->ksp, opt_.rtol, 1e-50, PETSC_DEFAULT, opt_.max_iterations),
         "KSPSetTolerances");
   check(KSPSetNormType(impl_->ksp, KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
   check(KSPSetInitialGuessNonzero(impl_->ksp, PETSC_TRUE), "KSPSetInitialGuessNonzero");
   check(KSPSetFromOptions(impl_->ksp), "KSPSetFromOptions");
   // the residual history goes into the message of a failed solve
-  PetscInt max_it = max_iterations_;
-  KSPGetTolerances(impl_->ksp, nullptr, nullptr, nullptr, &max_it);
+  PetscInt max_it = opt_.max_iterations;
+  check(KSPGetTolerances(impl_->ksp, nullptr, nullptr, nullptr, &max_it), "KSPGetTolerances");
   impl_->history.assign(static_cast<size_t>(max_it) + 1, 0.0);
   check(KSPSetResidualHistory(impl_->ksp, impl_->history.data(), max_it + 1, PETSC_TRUE),
         "KSPSetResidualHistory");
@@ -198,13 +212,46 @@ void PressureSolver::set_symmetric(bool symmetric)
 
 SolveReport PressureSolver::solve(const SparseRows &rows, std::vector<double> &p)
 {
+  SolveReport report;
+  set_operator(rows, report);
+  solve_one(rows.rhs, p, report);
+  return report;
+}
+
+SolveReport PressureSolver::solve(const SparseRows &rows,
+                                  const std::vector<const std::vector<double> *> &b,
+                                  const std::vector<std::vector<double> *> &x)
+{
+  SolveReport report;
+  set_operator(rows, report);
+  SolveReport total = report;
+  for (size_t c = 0; c < b.size(); ++c) {
+    SolveReport one = report;   // the assembly and the reuse decision are shared
+    solve_one(*b[c], *x[c], one);
+    total.iterations += one.iterations;
+    total.residual = std::max(total.residual, one.residual);
+    total.solve_seconds += one.solve_seconds;
+    total.reason = one.reason;
+    total.reason_name = one.reason_name;
+    if (!one.converged()) {
+      total.diagnostics = one.diagnostics;
+      break;
+    }
+  }
+  return total;
+}
+
+// The matrix of the rows, the KSP for its layout and the preconditioner
+// reuse decision; report gets the assembly time and whether A is singular.
+void PressureSolver::set_operator(const SparseRows &rows, SolveReport &report)
+{
   const double t_start = MPI_Wtime();
   const int n = rows.rows();
   const long lo = rows.first_row;
 
   // the whole local matrix in one call, sorted and merged here: inserting
   // row by row cost as much as building the rows (doc/performance.md)
-  if (impl_->A) MatDestroy(&impl_->A);
+  if (impl_->A) check(MatDestroy(&impl_->A), "MatDestroy");
   Mat &A = impl_->A;
   int ranks = 1;
   MPI_Comm_size(comm_, &ranks);
@@ -239,7 +286,7 @@ SolveReport PressureSolver::solve(const SparseRows &rows, std::vector<double> &p
   check(PetscObjectCompose(reinterpret_cast<PetscObject>(A), "mps_csr",
                            reinterpret_cast<PetscObject>(box)), "PetscObjectCompose");
   check(PetscContainerDestroy(&box), "PetscContainerDestroy");   // A holds it now
-  check(MatSetOptionsPrefix(A, "mps_"), "MatSetOptionsPrefix");
+  check(MatSetOptionsPrefix(A, opt_.prefix.c_str()), "MatSetOptionsPrefix");
   // a pure-Neumann PPE (doc/theory.md, "flows without a free surface").
   // Symmetric A: solve on its range; the Krylov method works orthogonal to
   // the constants and the right-hand side loses its mean, its component
@@ -247,13 +294,12 @@ SolveReport PressureSolver::solve(const SparseRows &rows, std::vector<double> &p
   // their walls' pressures): its left null vector is not the constant, so
   // the mean is removed and one pressure is pinned instead.
   const bool singular = !anchored(rows);
-  MatNullSpace constants = nullptr;
-  if (singular) {
+  if (singular && symmetric_) {
+    MatNullSpace constants = nullptr;
     check(MatNullSpaceCreate(comm_, PETSC_TRUE, 0, nullptr, &constants), "MatNullSpaceCreate");
-    if (symmetric_) {
-      check(MatSetNullSpace(A, constants), "MatSetNullSpace");
-      check(MatSetTransposeNullSpace(A, constants), "MatSetTransposeNullSpace");
-    }
+    check(MatSetNullSpace(A, constants), "MatSetNullSpace");
+    check(MatSetTransposeNullSpace(A, constants), "MatSetTransposeNullSpace");
+    check(MatNullSpaceDestroy(&constants), "MatNullSpaceDestroy");   // A holds it
   }
   const bool owns_row_0 = lo == 0 && n > 0;
   PetscScalar a00 = 0.0;
@@ -261,6 +307,7 @@ SolveReport PressureSolver::solve(const SparseRows &rows, std::vector<double> &p
     const PetscInt zero = 0;
     check(MatGetValues(A, 1, &zero, 1, &zero, &a00), "MatGetValues");
   }
+  a00_ = a00;
 
   // a new local size on any rank (atoms migrated) needs a fresh KSP setup
   int changed = n != impl_->rows, any_changed = 0;
@@ -270,36 +317,20 @@ SolveReport PressureSolver::solve(const SparseRows &rows, std::vector<double> &p
     MPI_Allreduce(&local_rows, &global_rows, 1, MPI_LONG, MPI_SUM, comm_);
     create_ksp(global_rows);
     solves_since_setup_ = 0;
-    if (impl_->b) VecDestroy(&impl_->b);
-    if (impl_->x) VecDestroy(&impl_->x);
+    if (impl_->b) check(VecDestroy(&impl_->b), "VecDestroy");
+    if (impl_->x) check(VecDestroy(&impl_->x), "VecDestroy");
     check(MatCreateVecs(A, &impl_->x, &impl_->b), "MatCreateVecs");
     impl_->rows = n;
   }
-  PetscScalar *bp, *xp;
-  check(VecGetArray(impl_->b, &bp), "VecGetArray");
-  check(VecGetArray(impl_->x, &xp), "VecGetArray");
-  for (int i = 0; i < n; ++i) {
-    bp[i] = rows.rhs[i];
-    xp[i] = p[i];
+  if (singular && !symmetric_) {
+    // row 0 keeps the pressure of its initial guess (the last step's):
+    // solve_one sets b_0 = a_00 x_0, as MatZeroRows would with x and b
+    const PetscInt zero = 0;
+    check(MatZeroRows(A, owns_row_0 ? 1 : 0, &zero, a00, nullptr, nullptr), "MatZeroRows");
   }
-  check(VecRestoreArray(impl_->b, &bp), "VecRestoreArray");
-  check(VecRestoreArray(impl_->x, &xp), "VecRestoreArray");
-
-  if (singular) {
-    // done here, not left to KSPSolve: it projects the right-hand side with
-    // the null space of the preconditioning matrix, which has none
-    check(MatNullSpaceRemove(constants, impl_->b), "MatNullSpaceRemove");
-    check(MatNullSpaceDestroy(&constants), "MatNullSpaceDestroy");
-    if (!symmetric_) {
-      // row 0 keeps the pressure of its initial guess (the last step's)
-      const PetscInt zero = 0;
-      check(MatZeroRows(A, owns_row_0 ? 1 : 0, &zero, a00, impl_->x, impl_->b), "MatZeroRows");
-    }
-  }
-  const double t_assembled = MPI_Wtime();
   // keep the preconditioner (AMG hierarchy) of an earlier matrix while it
   // still works: HOSTS.md measured this halves the cost at +1 iteration
-  const bool rebuild = solves_since_setup_ == 0 || solves_since_setup_ >= reuse_steps_ ||
+  const bool rebuild = solves_since_setup_ == 0 || solves_since_setup_ >= opt_.reuse_steps ||
                        last_iterations_ > iterations_after_setup_ + 2 + iterations_after_setup_ / 2;
   check(KSPSetReusePreconditioner(impl_->ksp, rebuild ? PETSC_FALSE : PETSC_TRUE),
         "KSPSetReusePreconditioner");
@@ -320,18 +351,52 @@ SolveReport PressureSolver::solve(const SparseRows &rows, std::vector<double> &p
   } else {
     check(KSPSetOperators(impl_->ksp, A, A), "KSPSetOperators");
   }
+  report.singular = singular_ = singular;
+  report.assembly_seconds = MPI_Wtime() - t_start;
+}
+
+// One right-hand side with the operator of set_operator.
+void PressureSolver::solve_one(const std::vector<double> &b, std::vector<double> &x,
+                               SolveReport &report)
+{
+  const double t_start = MPI_Wtime();
+  const int n = impl_->rows;
+  PetscScalar *bp, *xp;
+  check(VecGetArray(impl_->b, &bp), "VecGetArray");
+  check(VecGetArray(impl_->x, &xp), "VecGetArray");
+  for (int i = 0; i < n; ++i) {
+    bp[i] = b[i];
+    xp[i] = x[i];
+  }
+  check(VecRestoreArray(impl_->b, &bp), "VecRestoreArray");
+  check(VecRestoreArray(impl_->x, &xp), "VecRestoreArray");
+
+  if (singular_) {
+    // done here, not left to KSPSolve: it projects the right-hand side with
+    // the null space of the preconditioning matrix, which has none
+    MatNullSpace constants = nullptr;
+    check(MatNullSpaceCreate(comm_, PETSC_TRUE, 0, nullptr, &constants), "MatNullSpaceCreate");
+    check(MatNullSpaceRemove(constants, impl_->b), "MatNullSpaceRemove");
+    check(MatNullSpaceDestroy(&constants), "MatNullSpaceDestroy");
+    PetscInt lo = 0;
+    check(VecGetOwnershipRange(impl_->b, &lo, nullptr), "VecGetOwnershipRange");
+    if (!symmetric_ && lo == 0 && n > 0) {
+      const PetscInt zero = 0;
+      check(VecSetValue(impl_->b, zero, a00_ * x[0], INSERT_VALUES), "VecSetValue");
+    }
+    check(VecAssemblyBegin(impl_->b), "VecAssemblyBegin");
+    check(VecAssemblyEnd(impl_->b), "VecAssemblyEnd");
+  }
   check(KSPSolve(impl_->ksp, impl_->b, impl_->x), "KSPSolve");
 
-  SolveReport report;
-  report.assembly_seconds = t_assembled - t_start;
-  report.solve_seconds = MPI_Wtime() - t_assembled;
+  report.solve_seconds = MPI_Wtime() - t_start;
   KSPConvergedReason reason;
   PetscInt its;
   PetscReal rnorm, bnorm;
-  KSPGetConvergedReason(impl_->ksp, &reason);
-  KSPGetIterationNumber(impl_->ksp, &its);
-  KSPGetResidualNorm(impl_->ksp, &rnorm);
-  VecNorm(impl_->b, NORM_2, &bnorm);
+  check(KSPGetConvergedReason(impl_->ksp, &reason), "KSPGetConvergedReason");
+  check(KSPGetIterationNumber(impl_->ksp, &its), "KSPGetIterationNumber");
+  check(KSPGetResidualNorm(impl_->ksp, &rnorm), "KSPGetResidualNorm");
+  check(VecNorm(impl_->b, NORM_2, &bnorm), "VecNorm");
   report.reason = static_cast<int>(reason);
   report.reason_name = KSPConvergedReasons[reason];
   report.iterations = static_cast<int>(its);
@@ -339,14 +404,12 @@ SolveReport PressureSolver::solve(const SparseRows &rows, std::vector<double> &p
   if (solves_since_setup_ == 0) iterations_after_setup_ = report.iterations;
   last_iterations_ = report.iterations;
   ++solves_since_setup_;
-  report.singular = singular_ = singular;
   if (reason < 0) report.diagnostics = explain_failure(reason, report.iterations);
 
   const PetscScalar *sol;
   check(VecGetArrayRead(impl_->x, &sol), "VecGetArrayRead");
-  for (int i = 0; i < n; ++i) p[i] = sol[i];
+  for (int i = 0; i < n; ++i) x[i] = sol[i];
   check(VecRestoreArrayRead(impl_->x, &sol), "VecRestoreArrayRead");
-  return report;
 }
 
 // The message of a failed solve: what the converged reason means, the
@@ -355,7 +418,7 @@ std::string PressureSolver::explain_failure(int reason, int iterations) const
 {
   const PetscReal *history = nullptr;
   PetscInt entries = 0;
-  KSPGetResidualHistory(impl_->ksp, &history, &entries);
+  check(KSPGetResidualHistory(impl_->ksp, &history, &entries), "KSPGetResidualHistory");
   const double r0 = entries > 0 && history[0] > 0.0 ? history[0] : 1.0;
   // a residual whose lowest value in the second half of the history is not
   // well below the lowest of the first half has stagnated
@@ -377,17 +440,17 @@ std::string PressureSolver::explain_failure(int reason, int iterations) const
 
   PetscBool symmetric = PETSC_FALSE;
   PetscReal largest = 0.0;
-  MatNorm(impl_->A, NORM_MAX, &largest);
-  MatIsSymmetric(impl_->A, 1e-12 * largest, &symmetric);   // relative to the entries
+  check(MatNorm(impl_->A, NORM_MAX, &largest), "MatNorm");
+  check(MatIsSymmetric(impl_->A, 1e-12 * largest, &symmetric), "MatIsSymmetric");   // relative to the entries
   Vec d;
-  MatCreateVecs(impl_->A, &d, nullptr);
-  MatGetDiagonal(impl_->A, d);
+  check(MatCreateVecs(impl_->A, &d, nullptr), "MatCreateVecs");
+  check(MatGetDiagonal(impl_->A, d), "MatGetDiagonal");
   PetscReal dmin = 0.0, dmax = 0.0;
-  VecMin(d, nullptr, &dmin);
-  VecMax(d, nullptr, &dmax);
-  VecDestroy(&d);
+  check(VecMin(d, nullptr, &dmin), "VecMin");
+  check(VecMax(d, nullptr, &dmax), "VecMax");
+  check(VecDestroy(&d), "VecDestroy");
   PetscInt global_rows = 0;
-  MatGetSize(impl_->A, &global_rows, nullptr);
+  check(MatGetSize(impl_->A, &global_rows, nullptr), "MatGetSize");
   std::snprintf(buf, sizeof buf, "; matrix: %ld rows, %s, diagonal in [%.3e, %.3e]%s",
                 (long) global_rows, symmetric ? "symmetric" : "not symmetric", dmin, dmax,
                 !singular_ ? "" : symmetric_ ? ", no free surface (constant null space removed)"
@@ -433,13 +496,18 @@ std::string PressureSolver::explain_failure(int reason, int iterations) const
     default:
       advice = "rerun with -mps_ksp_monitor -mps_ksp_view to see the solver";
   }
+  // the options of this instance (the viscous solve has its own prefix)
+  const std::string ppe = "-mps_", own = "-" + opt_.prefix;
+  for (size_t at = advice.find(ppe); own != ppe && at != std::string::npos;
+       at = advice.find(ppe, at + own.size()))
+    advice.replace(at, ppe.size(), own);
   return text + "; " + advice;
 }
 
 std::string PressureSolver::ksp_type() const
 {
   KSPType t;
-  KSPGetType(impl_->ksp, &t);
+  check(KSPGetType(impl_->ksp, &t), "KSPGetType");
   return t ? t : "";
 }
 
@@ -447,8 +515,8 @@ std::string PressureSolver::pc_type() const
 {
   PC pc;
   PCType t;
-  KSPGetPC(impl_->ksp, &pc);
-  PCGetType(pc, &t);
+  check(KSPGetPC(impl_->ksp, &pc), "KSPGetPC");
+  check(PCGetType(pc, &t), "PCGetType");
   return t ? t : "";
 }
 

@@ -1,6 +1,8 @@
 // The pressure Poisson equation as a distributed PETSc matrix (rows = local
 // particles, global ids from MPI_Scan offsets) solved with KSP.  Options use
-// the prefix "mps_", so -mps_ksp_type, -mps_pc_type, ... all work.
+// the prefix "mps_", so -mps_ksp_type, -mps_pc_type, ... all work.  The
+// implicit viscous term (viscous_solve.h) is a second instance with its own
+// prefix ("mps_visc_") and several right-hand sides per matrix.
 #pragma once
 
 #include <mpi.h>
@@ -39,6 +41,20 @@ struct SolveReport {
   bool converged() const { return reason > 0; }
 };
 
+// What a solver instance is set up with; the PPE's defaults.
+struct SolverOptions {
+  std::string prefix = "mps_";   // PETSc options prefix of the KSP and the matrix
+  double rtol = 1e-6;
+  int max_iterations = 2000;
+  int reuse_steps = 0;
+  long icc_below = 0;
+  // preconditioner given by name (e.g. "jacobi"); empty: AMG, or ICC below
+  // icc_below rows
+  std::string pc;
+  // what the system is, in failure messages ("pressure Poisson equation")
+  std::string name = "pressure Poisson equation";
+};
+
 class PressureSolver {
  public:
   // CG with algebraic multigrid by default (the standard-MPS matrix is SPD);
@@ -51,12 +67,20 @@ class PressureSolver {
   // iterations it saves (doc/performance.md); 0 = always AMG.
   PressureSolver(MPI_Comm comm, double rtol, int max_iterations, int reuse_steps = 0,
                  long icc_below = 0);
+  PressureSolver(MPI_Comm comm, const SolverOptions &options);
   ~PressureSolver();
   PressureSolver(const PressureSolver &) = delete;
   PressureSolver &operator=(const PressureSolver &) = delete;
 
   // Solves A p = b; p holds the initial guess on entry (one value per row).
   SolveReport solve(const SparseRows &rows, std::vector<double> &p);
+
+  // Solves A x_c = b_c for each right-hand side c with one matrix and one
+  // preconditioner set-up (rows.rhs is not used); x[c] holds the initial
+  // guess on entry.  The report sums the iterations and keeps the largest
+  // residual; it holds the first failure if one fails (the rest not solved).
+  SolveReport solve(const SparseRows &rows, const std::vector<const std::vector<double> *> &b,
+                    const std::vector<std::vector<double> *> &x);
 
   // whether the next matrices are symmetric: CG if so, BiCGStab if not
   // (unless -mps_ksp_type says otherwise)
@@ -73,18 +97,19 @@ class PressureSolver {
  private:
   void create_ksp(long global_rows);
   bool anchored(const SparseRows &rows) const;
+  void set_operator(const SparseRows &rows, SolveReport &report);
+  void solve_one(const std::vector<double> &b, std::vector<double> &x, SolveReport &report);
   std::string explain_failure(int reason, int iterations) const;
+  std::string option(const char *name) const { return "-" + opt_.prefix + name; }
 
   MPI_Comm comm_;
-  double rtol_;
-  int max_iterations_;
-  int reuse_steps_;
-  long icc_below_;
+  SolverOptions opt_;
   int solves_since_setup_ = 0;
   int iterations_after_setup_ = 0;
   int last_iterations_ = 0;
   bool symmetric_ = true;
   bool singular_ = false;   // the null space the current matrix carries
+  double a00_ = 0.0;        // singular nonsymmetric matrix: the pinned row's diagonal
   struct Impl;
   Impl *impl_;
 };
