@@ -33,6 +33,7 @@ add_library(mpsdem_numerics STATIC
   src/mps/operators.cpp
   src/mps/pressure_solver.cpp
   src/mps/projection.cpp
+  src/mps/viscous_solve.cpp
   src/mps/schemes.cpp
   src/mps/variable_density.cpp
   src/mps/bodies.cpp

@@ -96,6 +96,7 @@ FixMPS::FixMPS(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
                   sch.ds ? format("DS alpha %g l0 (3)", cfg_.alpha_ds).c_str() : "no DS",
                   sch.spp ? ", SPP (4)" : "", cfg_.xsph > 0.0 ? format(", XSPH %g", cfg_.xsph).c_str() : "");
     if (cfg_.dummy_pressure) msg += ", dummy pressure hydrostatic";
+    if (cfg_.viscous_implicit) msg += ", viscosity implicit (backward Euler, KSP prefix mps_visc_)";
     if (cfg_.pnd_mix > 0.0) msg += format(", PND source share %g (pnd_mix)", cfg_.pnd_mix);
     if (sch.hs || sch.hl)
       msg += format(" [HS scale %.6g, HL scale %.6g]", sc.hs_scale, sc.hl_scale);
@@ -224,6 +225,11 @@ void FixMPS::parse_arguments(int narg, char **arg)
   kw.add("free_surface", 1, [&](char **v) {
     cfg_.free_surface = kw.choice("free_surface", v[0], {"yes", "no"},
                                   "no: an enclosed or periodic flow, no particle is flagged") == 0;
+  });
+  kw.add("viscosity", 1, [&](char **v) {
+    cfg_.viscous_implicit = kw.choice("viscosity", v[0], {"explicit", "implicit"},
+                                      "explicit: nu lap u^k (step below about 0.1 l0^2/nu); "
+                                      "implicit: backward Euler solved with KSP, options -mps_visc_*") == 1;
   });
   kw.add("wall_velocity", 1, [&](char **v) {
     cfg_.wall_mirror = kw.choice("wall_velocity", v[0], {"mirror", "own"},
@@ -412,12 +418,30 @@ void FixMPS::setup(int)
                                  "restart file; set 'timestep' after read_restart (LIGGGHTS does "
                                  "not restore it)", dt_mps_, restart_dt_).c_str());
   restart_dt_ = -1.0;
+  check_viscous_step();
   if (!spacing_checked_) check_spacing();
   spacing_checked_ = true;
   projection_->reset_times();
   support_checked_ = false;
   projection_->request_support_check();   // counted in the first MPS step
   neighbour_build_seen_ = -1;   // the host rebuilt its lists in setup
+}
+
+// The explicit viscous term is forward Euler of nu <lap u> (eq. 1.4): on the
+// reference lattice its fastest mode decays at nu f n0 (2 at most), f =
+// 2d / (lambda n0), so it is stable only for nu dt <= lambda / (2d)
+// (doc/theory.md, "Implicit viscosity"); backward Euler has no such limit.
+void FixMPS::check_viscous_step()
+{
+  if (cfg_.viscous_implicit || cfg_.nu <= 0.0) return;
+  const double lambda = projection_->lattice().lambda;
+  const double limit = lambda / (2.0 * cfg_.dimension * cfg_.nu);
+  if (dt_mps_ > limit)
+    mpsdem::fail_all(error, FLERR, format("fix mps: the MPS time step %g is over the explicit viscous "
+                             "limit lambda / (2 d nu) = %g (%.3g l0^2 / nu) for nu = %g: the explicit "
+                             "viscous term would blow up; reduce the timestep or give 'viscosity "
+                             "implicit'", dt_mps_, limit, limit * cfg_.nu / (cfg_.l0 * cfg_.l0),
+                             cfg_.nu));
 }
 
 // An l0 other than the spacing the atoms were made with calibrates n0, lambda
@@ -494,9 +518,13 @@ void FixMPS::post_run()
     line += format(" %s %.4g", mps::PhaseTimes::name(k), worst[k]);
     total += worst[k];
   }
-  line += format(" | total %.4g | MPS steps %ld | fluid %ld | mean PPE iterations %.2f | %s/%s\n",
-                 total, t.steps, last_.n_fluid, double(t.iterations) / t.steps,
-                 projection_->solver().ksp_type().c_str(), projection_->solver().pc_type().c_str());
+  line += format(" | total %.4g | MPS steps %ld | fluid %ld | mean PPE iterations %.2f", total,
+                 t.steps, last_.n_fluid, double(t.iterations) / t.steps);
+  if (mps::ViscousSolve *visc = projection_->viscous_solve())
+    line += format(" | mean viscous iterations %.2f (%s/%s)", double(t.viscous_iterations) / t.steps,
+                   visc->solver().ksp_type().c_str(), visc->solver().pc_type().c_str());
+  line += format(" | %s/%s\n", projection_->solver().ksp_type().c_str(),
+                 projection_->solver().pc_type().c_str());
   if (screen) fputs(line.c_str(), screen);
   if (logfile) fputs(line.c_str(), logfile);
 }

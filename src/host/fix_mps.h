@@ -82,6 +82,7 @@ class FixMPS : public Fix, public mps::Exchange {
   void stage_projection();
   void check_lost_particles();
   void check_spacing();
+  void check_viscous_step();
   void update_gravity();
   double density_of(int i) const;
   void report_step();

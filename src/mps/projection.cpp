@@ -11,7 +11,7 @@ namespace mps {
 const char *PhaseTimes::name(int phase)
 {
   static const char *names[COUNT] = {"explicit", "neighbours", "density", "assembly", "solve",
-                                     "correction", "coupling"};
+                                     "correction", "coupling", "viscous", "vsolve"};
   return names[phase];
 }
 
@@ -41,6 +41,17 @@ Projection::Projection(const FluidConfig &config, MPI_Comm world)
       solver_(new PressureSolver(world, config.rtol, config.max_iterations, config.pc_reuse,
                                  config.icc_below))
 {
+  if (config.viscous_implicit) {
+    // Jacobi: the matrix is the identity plus a diagonally dominant coupling
+    // (doc/theory.md, "Implicit viscosity"); -mps_visc_pc_type overrides it
+    SolverOptions visc;
+    visc.prefix = "mps_visc_";
+    visc.rtol = config.rtol;
+    visc.max_iterations = config.max_iterations;
+    visc.pc = "jacobi";
+    visc.name = "implicit viscous term";
+    viscous_.reset(new ViscousSolve(world, visc));
+  }
 }
 
 // The two position updates of a step (collision, pressure correction) move
@@ -105,20 +116,27 @@ void Projection::explicit_stage(ParticleView &p, Exchange &exchange, double dt, 
       if (any) measure_wall_depths(p, exchange);
     }
     clock.lap(PhaseTimes::NEIGHBOURS);
-    for (int i = 0; i < p.nlocal; ++i) {
-      if (p.kind[i] != KIND_FLUID) continue;
-      double lap[3];
-      viscous_laplacian(p, i, lap);   // eq. 1.4 on u
-      const double nu = p.viscosity ? p.viscosity[i] : cfg_.nu;
-      for (int d = 0; d < 3; ++d) accel[3 * i + d] = nu * lap[d];
+    if (viscous_) {
+      implicit_viscosity(p, exchange, dt);   // u* of the fluid, g included
+      clock.skip();
+    } else {
+      for (int i = 0; i < p.nlocal; ++i) {
+        if (p.kind[i] != KIND_FLUID) continue;
+        double lap[3];
+        viscous_laplacian(p, i, lap);   // eq. 1.4 on u
+        const double nu = p.viscosity ? p.viscosity[i] : cfg_.nu;
+        for (int d = 0; d < 3; ++d) accel[3 * i + d] = nu * lap[d];
+      }
     }
+    // implicit: the reactions of the pair terms at u* (ghosts hold u*)
     if (!sinks.empty()) viscous_reactions(p, sinks);
   }
   const int dim = cfg_.dimension;
+  const bool predicted = viscous_ && (cfg_.nu > 0.0 || p.viscosity);
   for (int i = 0; i < p.nlocal; ++i) {
     if (p.kind[i] != KIND_FLUID) continue;
     for (int d = 0; d < dim; ++d) {            // eq. 1.5, prediction
-      p.v[i][d] += dt * (g[d] + accel[3 * i + d]);
+      if (!predicted) p.v[i][d] += dt * (g[d] + accel[3 * i + d]);
       p.x[i][d] += dt * p.v[i][d];
     }
   }
@@ -175,14 +193,7 @@ void Projection::viscous_laplacian(const ParticleView &p, int i, double out[3],
     ops_.laplacian(list_, p.v, i, out);
     return;
   }
-  double d_i = -1.0;
-  for (int k = list_.start[i]; k < list_.start[i + 1] && cfg_.wall_mirror; ++k) {
-    const int j = list_.index[k];
-    if (wall_depth_[j] < 0.0) continue;
-    const double d = list_.dist[k] - wall_depth_[j];
-    if (d_i < 0.0 || d < d_i) d_i = d;
-  }
-  d_i = std::max(d_i, 0.25 * cfg_.l0);
+  const double d_i = wall_distance(i);
   const double f = ops_.laplacian_factor();
   double s[3] = {0.0, 0.0, 0.0};
   for (int k = list_.start[i]; k < list_.start[i + 1]; ++k) {
@@ -200,6 +211,53 @@ void Projection::viscous_laplacian(const ParticleView &p, int i, double out[3],
     }
   }
   for (int d = 0; d < 3; ++d) out[d] = f * s[d];
+}
+
+// d_i of viscous_laplacian: the distance of fluid particle i to the wall
+// line, at least l0/4 (only with wall_mirror)
+double Projection::wall_distance(int i) const
+{
+  double d_i = -1.0;
+  for (int k = list_.start[i]; k < list_.start[i + 1] && cfg_.wall_mirror; ++k) {
+    const int j = list_.index[k];
+    if (wall_depth_[j] < 0.0) continue;
+    const double d = list_.dist[k] - wall_depth_[j];
+    if (d_i < 0.0 || d < d_i) d_i = d;
+  }
+  return std::max(d_i, 0.25 * cfg_.l0);
+}
+
+// Backward Euler of the viscous term (ViscousSolve, doc/theory.md eqs.
+// V1-V4) with the pair weights of viscous_laplacian: w_ij, times
+// beta = 1 + d_j / d_i for a mirrored wall or dummy j.
+void Projection::implicit_viscosity(ParticleView &p, Exchange &exchange, double dt)
+{
+  const double t_start = MPI_Wtime();
+  viscous_weight_.assign(list_.weight.begin(), list_.weight.end());
+  for (int i = 0; i < p.nlocal && cfg_.wall_mirror; ++i) {
+    if (p.kind[i] != KIND_FLUID) continue;
+    const double d_i = wall_distance(i);
+    for (int k = list_.start[i]; k < list_.start[i + 1]; ++k)
+      if (wall_depth_[list_.index[k]] >= 0.0) viscous_weight_[k] *= 1.0 + wall_depth_[list_.index[k]] / d_i;
+  }
+  ViscousInput in;
+  in.list = &list_;
+  in.kind = p.kind;
+  in.v = p.v;
+  in.nlocal = p.nlocal;
+  in.nall = p.nall;
+  in.dimension = cfg_.dimension;
+  in.pair_weight = viscous_weight_.data();
+  in.rho = p.rho;
+  in.viscosity = p.viscosity;
+  in.rho_ref = cfg_.rho;
+  in.nu = cfg_.nu;
+  in.laplacian_factor = ops_.laplacian_factor();
+  for (int d = 0; d < 3; ++d) in.gravity[d] = cfg_.gravity[d];
+  const SolveReport report = viscous_->step(in, exchange, dt);
+  times_.viscous_iterations += report.iterations;
+  times_.seconds[PhaseTimes::VSOLVE] += report.solve_seconds;
+  times_.seconds[PhaseTimes::VISCOUS] += MPI_Wtime() - t_start - report.solve_seconds;
 }
 
 std::vector<std::shared_ptr<ReactionSink>> Projection::live_sinks()

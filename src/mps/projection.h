@@ -17,6 +17,7 @@
 #include "mps/pressure_solver.h"
 #include "mps/schemes.h"
 #include "mps/variable_density.h"
+#include "mps/viscous_solve.h"
 
 namespace mps {
 
@@ -83,6 +84,9 @@ struct FluidConfig {
   // which the validated cases were measured with): the wall and dummy
   // particles' own velocities (no slip one row further out)
   bool wall_mirror = false;
+  // backward Euler of the viscous term, solved with KSP (options prefix
+  // mps_visc_; doc/theory.md, "Implicit viscosity"); false: explicit
+  bool viscous_implicit = false;
 };
 
 // Host arrays, refreshed before each call (the host may reallocate them).
@@ -167,10 +171,13 @@ class Exchange {
 
 // Wall time spent in each phase since the last reset (seconds, this rank).
 struct PhaseTimes {
-  enum Phase { EXPLICIT, NEIGHBOURS, DENSITY, ASSEMBLY, SOLVE, CORRECTION, COUPLING, COUNT };
-  double seconds[COUNT] = {0, 0, 0, 0, 0, 0, 0};
+  // VISCOUS: the implicit viscous term's rows, matrix and update; VSOLVE: its KSP
+  enum Phase { EXPLICIT, NEIGHBOURS, DENSITY, ASSEMBLY, SOLVE, CORRECTION, COUPLING, VISCOUS,
+               VSOLVE, COUNT };
+  double seconds[COUNT] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
   long steps = 0;
   long iterations = 0;
+  long viscous_iterations = 0;   // all components
   static const char *name(int phase);
 };
 
@@ -199,6 +206,7 @@ class Projection {
   const LatticeConstants &lattice() const { return ops_.lattice(); }
   const Kernel &kernel() const { return kernel_; }
   PressureSolver &solver() { return *solver_; }
+  ViscousSolve *viscous_solve() { return viscous_.get(); }
   const SchemeConstants &scheme_constants() const { return sc_; }
   // time-varying gravity (the host evaluates its variables every MPS step)
   void set_gravity(const double g[3]) { for (int d = 0; d < 3; ++d) cfg_.gravity[d] = g[d]; }
@@ -260,6 +268,8 @@ class Projection {
   // pair: receives j and j's term of the result (for the wall reactions)
   void viscous_laplacian(const ParticleView &p, int i, double out[3],
                          const std::function<void(int, const double *)> *pair = nullptr) const;
+  double wall_distance(int i) const;
+  void implicit_viscosity(ParticleView &p, Exchange &exchange, double dt);
   std::vector<std::shared_ptr<ReactionSink>> live_sinks();
   void viscous_reactions(const ParticleView &p, const std::vector<std::shared_ptr<ReactionSink>> &sinks);
   void pressure_reactions(const ParticleView &p, const GradientInput &in);
@@ -270,6 +280,8 @@ class Projection {
   Operators ops_;
   SchemeConstants sc_;
   std::unique_ptr<PressureSolver> solver_;
+  std::unique_ptr<ViscousSolve> viscous_;   // viscous_implicit only
+  std::vector<double> viscous_weight_;      // w_ij times the mirror factor, per pair
   NeighbourList list_;
   bool list_valid_ = false;   // list_ holds the pairs of the last projection
   bool support_check_ = false;   // count n_near_wall* in the next projection
