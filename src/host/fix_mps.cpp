@@ -228,7 +228,7 @@ void FixMPS::parse_arguments(int narg, char **arg)
   });
   kw.add("viscosity", 1, [&](char **v) {
     cfg_.viscous_implicit = kw.choice("viscosity", v[0], {"explicit", "implicit"},
-                                      "explicit: nu lap u^k (step below about 0.1 l0^2/nu); "
+                                      "explicit: nu lap u^k, step below lambda / (2 d nu) (0.35 l0^2 / nu at re 2.1 l0); "
                                       "implicit: backward Euler solved with KSP, options -mps_visc_*") == 1;
   });
   kw.add("wall_velocity", 1, [&](char **v) {

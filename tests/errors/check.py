@@ -239,6 +239,18 @@ CASES += [
                 solid="model 2 body molecule", hosts=("lammps",)),
 ]
 
+# the viscous term's time integration (doc/fix_mps.rst, viscosity): nu dt / l0^2
+# = 0.5 is over the explicit limit lambda / (2 d) = 0.347 at re = 2.1 l0
+CASES += [
+    case("viscosity mode unknown", "viscosity must be 'explicit' or 'implicit', not 'semi'",
+         extra="viscosity semi", hosts=("lammps", "liggghts")),
+    case("explicit viscous step over its limit", "over the explicit viscous limit",
+         extra="nu 0.05", hosts=("lammps", "liggghts")),
+    case("viscous solve not converging",
+         "implicit viscous term (viscosity implicit) did not converge: DIVERGED_ITS",
+         extra="nu 0.05 viscosity implicit -mps_visc_ksp_max_it 1", steps=3),
+]
+
 # inputs that run but deserve a warning: (name, expected text, case kwargs)
 WARNINGS = [
     case("dummy rows too few for re", "the dummy rows probably do not cover re = 2.1 l0",
@@ -266,6 +278,8 @@ WARNINGS += [
               "fix count all print 40 'fluid particles lost: ${lost}'", hosts=("lammps", "liggghts"), **JET),
 ]
 NO_WARNING = [
+    case("implicit viscous step over the explicit limit", "ERROR", extra="nu 0.05 viscosity implicit",
+         steps=20, hosts=("lammps", "liggghts")),
     case("lost atoms with lost ignore", "fluid particles left the box",
          post="thermo_modify lost ignore", hosts=("lammps", "liggghts"), **JET),
     case("l0 the spacing", "does not match the initial particle spacing", steps=1,
