@@ -56,6 +56,18 @@ endforeach()
 add_test(NAME parity_ranks_channel_schemes_lammps
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/parity/check.py ranks lammps channel
                  "scheme MPS-HS-HL-ECS-GC-DS-SPP rho/type 1 1000 rho/type 2 1000")
+# viscosity implicit: the viscous rows' ghost columns and the momentum-
+# conserving update across ranks, nu dt / l0^2 = 1 (the explicit limit is
+# 0.35): the periodic channel with the walls' own velocities, the tank with
+# mirrored ones
+set(MPSDEM_PARITY_VISCOUS "viscosity implicit nu 0.2 gravity 2 -9.81 0")
+foreach(host lammps liggghts)
+  add_test(NAME parity_ranks_channel_viscous_${host}
+           COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/parity/check.py ranks ${host} channel ${MPSDEM_PARITY_VISCOUS})
+  add_test(NAME parity_ranks_tank_viscous_mirror_${host}
+           COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/parity/check.py ranks ${host} tank
+                   "${MPSDEM_PARITY_VISCOUS} wall_velocity mirror")
+endforeach()
 add_test(NAME parity_hosts_tank_schemes
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/parity/check.py hosts tank ${MPSDEM_PARITY_SCHEME})
 
@@ -106,6 +118,8 @@ add_test(NAME errors COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/errors/check.py)
 
 set_tests_properties(parity_ranks_tank_schemes_lammps parity_ranks_tank_schemes_liggghts
   parity_ranks_channel_schemes_lammps parity_hosts_tank_schemes
+  parity_ranks_channel_viscous_lammps parity_ranks_channel_viscous_liggghts
+  parity_ranks_tank_viscous_mirror_lammps parity_ranks_tank_viscous_mirror_liggghts
   PROPERTIES ENVIRONMENT "MPSDEM_BUILD=${CMAKE_BINARY_DIR}" TIMEOUT 600)
 set_tests_properties(parity_ranks_lammps parity_ranks_liggghts parity_hosts
   parity_ranks_tank_lammps parity_ranks_tank_liggghts parity_hosts_tank

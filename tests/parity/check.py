@@ -18,7 +18,10 @@ periodic boundary) must agree to the solver tolerance.
                                                       command, where cuts move past
                                                       more than one slab
 
-FIX KEYWORDS (one argument) are appended to the fix, e.g. a scheme string:
+FIX KEYWORDS (one argument) are appended to the fix (a keyword given twice
+takes the later value), e.g. a scheme string, or "viscosity implicit nu 0.2
+gravity 2 -9.81 0", a viscous flow along the channel where the explicit
+term would be refused:
 the schemes add ghost exchanges of their own (CMPS minima, DS displacements,
 dummy links, ECS state), which this catches.  With HS the dummies' pressures
 make the matrix nonsymmetric, so BiCGStab replaces CG.
@@ -97,9 +100,14 @@ def compare(a, b, label, geometry):
     diff = max(abs(x - y) for x, y in zip(pa, pb)) / scale
     dx = max(abs(x - y) for x, y in zip(ca["x"], cb["x"]))
     moving = sum(1 for v in ca["vx"] if abs(v) > 0.01)
+    # velocities relative to the largest speed: a viscous term that reaches
+    # across ranks (viscosity implicit) shows there before the pressures
+    speed = max(max(abs(v) for v in ca["vx"]), max(abs(v) for v in ca["vy"]))
+    dv = max(max(abs(x - y) for x, y in zip(ca[c], cb[c])) for c in ("vx", "vy")) / speed
     print(f"{label} ({geometry}): max relative pressure difference {diff:.3e} (tolerance {TOL}), "
+          f"max relative velocity difference {dv:.3e} (speed {speed:.3g} m/s), "
           f"max position difference {dx:.3e} m, {moving} moving particles")
-    if not diff <= TOL:
+    if not diff <= TOL or not dv <= TOL:
         sys.exit(f"FAIL: {label}")
 
 
