@@ -430,7 +430,7 @@ void FixMPS::setup(int)
 // The explicit viscous term is forward Euler of nu <lap u> (eq. 1.4): on the
 // reference lattice its fastest mode decays at nu f n0 (2 at most), f =
 // 2d / (lambda n0), so it is stable only for nu dt <= lambda / (2d)
-// (doc/theory.md, "Implicit viscosity"); backward Euler has no such limit.
+// (doc/theory.md, "Implicit viscosity", eq. V0); backward Euler has no such limit.
 void FixMPS::check_viscous_step()
 {
   if (cfg_.viscous_implicit || cfg_.nu <= 0.0) return;
