@@ -48,6 +48,7 @@ Projection::Projection(const FluidConfig &config, MPI_Comm world)
     visc.prefix = "mps_visc_";
     visc.rtol = config.rtol;
     visc.max_iterations = config.max_iterations;
+    visc.reuse_steps = config.pc_reuse;   // counts solves: d per step
     visc.pc = "jacobi";
     visc.name = "implicit viscous term";
     viscous_.reset(new ViscousSolve(world, visc));
@@ -117,7 +118,7 @@ void Projection::explicit_stage(ParticleView &p, Exchange &exchange, double dt, 
     }
     clock.lap(PhaseTimes::NEIGHBOURS);
     if (viscous_) {
-      implicit_viscosity(p, exchange, dt);   // u* of the fluid, g included
+      implicit_viscosity(p, exchange, dt, same_atoms);   // u* of the fluid, g included
       clock.skip();
     } else {
       for (int i = 0; i < p.nlocal; ++i) {
@@ -230,7 +231,7 @@ double Projection::wall_distance(int i) const
 // Backward Euler of the viscous term (ViscousSolve, doc/theory.md eqs.
 // V1-V4) with the pair weights of viscous_laplacian: w_ij, times
 // beta = 1 + d_j / d_i for a mirrored wall or dummy j.
-void Projection::implicit_viscosity(ParticleView &p, Exchange &exchange, double dt)
+void Projection::implicit_viscosity(ParticleView &p, Exchange &exchange, double dt, bool same_atoms)
 {
   const double t_start = MPI_Wtime();
   viscous_weight_.assign(list_.weight.begin(), list_.weight.end());
@@ -254,7 +255,7 @@ void Projection::implicit_viscosity(ParticleView &p, Exchange &exchange, double 
   in.nu = cfg_.nu;
   in.laplacian_factor = ops_.laplacian_factor();
   for (int d = 0; d < 3; ++d) in.gravity[d] = cfg_.gravity[d];
-  const SolveReport report = viscous_->step(in, exchange, dt);
+  const SolveReport report = viscous_->step(in, exchange, dt, same_atoms);
   times_.viscous_iterations += report.iterations;
   times_.seconds[PhaseTimes::VSOLVE] += report.solve_seconds;
   times_.seconds[PhaseTimes::VISCOUS] += MPI_Wtime() - t_start - report.solve_seconds;

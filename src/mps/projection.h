@@ -269,7 +269,7 @@ class Projection {
   void viscous_laplacian(const ParticleView &p, int i, double out[3],
                          const std::function<void(int, const double *)> *pair = nullptr) const;
   double wall_distance(int i) const;
-  void implicit_viscosity(ParticleView &p, Exchange &exchange, double dt);
+  void implicit_viscosity(ParticleView &p, Exchange &exchange, double dt, bool same_atoms);
   std::vector<std::shared_ptr<ReactionSink>> live_sinks();
   void viscous_reactions(const ParticleView &p, const std::vector<std::shared_ptr<ReactionSink>> &sinks);
   void pressure_reactions(const ParticleView &p, const GradientInput &in);

@@ -48,7 +48,7 @@ void ViscousSolve::number_rows(const ViscousInput &in, Exchange &exchange)
 //     = s_i (u_i + dt g) + sum_k a_ik u_k,
 // s_i = rho_i / rho_ref, a_ij = dt f mu_ij w_ij / rho_ref over fluid j,
 // a_ik = dt f mu_i w_ik / rho_ref over walls, dummies and solids k.
-void ViscousSolve::assemble(const ViscousInput &in, double dt)
+void ViscousSolve::assemble(const ViscousInput &in, double dt, bool guess)
 {
   const NeighbourList &list = *in.list;
   const int dim = in.dimension;
@@ -80,7 +80,8 @@ void ViscousSolve::assemble(const ViscousInput &in, double dt)
     rows_.end_row(0.0);
     for (int d = 0; d < dim; ++d) {
       rhs_[d][n] = b[d];
-      sol_[d][n] = in.v[i][d] + dt * in.gravity[d];   // initial guess: no viscosity
+      // initial guess: no viscosity, or the last step's viscous change
+      sol_[d][n] = in.v[i][d] + dt * in.gravity[d] + (guess ? change_[3 * i + d] : 0.0);
     }
     ++n;
   }
@@ -108,6 +109,7 @@ void ViscousSolve::update(const ViscousInput &in, Exchange &exchange, double dt)
       for (int d = 0; d < dim; ++d) solved_[3 * i + d] = sol_[d][row_of_[i]];
   exchange.forward({}, {solved_rows_.data()});
   const double c = dt * in.laplacian_factor;
+  change_.assign(3 * in.nlocal, 0.0);
   for (int i = 0; i < in.nlocal; ++i) {
     if (row_of_[i] < 0) continue;
     const double rho_i = in.rho ? in.rho[i] : in.rho_ref;
@@ -120,15 +122,19 @@ void ViscousSolve::update(const ViscousInput &in, Exchange &exchange, double dt)
       const double *u_j = &solved_[3 * j];   // a known particle's own velocity
       for (int d = 0; d < dim; ++d) sum[d] += a * (u_j[d] - u_i[d]);
     }
-    for (int d = 0; d < dim; ++d) in.v[i][d] += dt * in.gravity[d] + c * sum[d] / rho_i;
+    for (int d = 0; d < dim; ++d) {
+      change_[3 * i + d] = c * sum[d] / rho_i;
+      in.v[i][d] += dt * in.gravity[d] + change_[3 * i + d];
+    }
   }
   exchange.forward({}, {in.v});
 }
 
-SolveReport ViscousSolve::step(const ViscousInput &in, Exchange &exchange, double dt)
+SolveReport ViscousSolve::step(const ViscousInput &in, Exchange &exchange, double dt,
+                               bool same_atoms)
 {
   number_rows(in, exchange);
-  assemble(in, dt);
+  assemble(in, dt, same_atoms && change_.size() == 3 * static_cast<size_t>(in.nlocal));
   std::vector<const std::vector<double> *> b;
   std::vector<std::vector<double> *> x;
   for (int d = 0; d < in.dimension; ++d) {

@@ -39,8 +39,12 @@ class ViscousSolve {
 
   // u*_i of every local fluid particle (eq. V4, from the solution of V2);
   // the ghosts get u* too.  Throws a collective mps::Error naming the
-  // converged reason when the KSP fails.
-  SolveReport step(const ViscousInput &in, Exchange &exchange, double dt);
+  // converged reason when the KSP fails.  same_atoms: the local particles
+  // are those of the last call, in the same order; the KSP then starts from
+  // u + dt g plus each particle's viscous change of the last step (a flow
+  // that changes little per step converges in fewer iterations), otherwise
+  // from u + dt g.
+  SolveReport step(const ViscousInput &in, Exchange &exchange, double dt, bool same_atoms = false);
 
   PressureSolver &solver() { return solver_; }
 
@@ -52,7 +56,7 @@ class ViscousSolve {
 
  private:
   void number_rows(const ViscousInput &in, Exchange &exchange);
-  void assemble(const ViscousInput &in, double dt);
+  void assemble(const ViscousInput &in, double dt, bool guess);
   void update(const ViscousInput &in, Exchange &exchange, double dt);
 
   MPI_Comm world_;
@@ -64,6 +68,7 @@ class ViscousSolve {
   std::vector<double> rhs_[3], sol_[3];
   std::vector<double> solved_;     // the KSP's velocities, 3 per local+ghost particle
   std::vector<double *> solved_rows_;
+  std::vector<double> change_;     // u* - (u + dt g) of the last step, 3 per local particle
 };
 
 }  // namespace mps
