@@ -58,15 +58,16 @@ add_test(NAME parity_ranks_channel_schemes_lammps
                  "scheme MPS-HS-HL-ECS-GC-DS-SPP rho/type 1 1000 rho/type 2 1000")
 # viscosity implicit: the viscous rows' ghost columns and the momentum-
 # conserving update across ranks, nu dt / l0^2 = 1 (the explicit limit is
-# 0.35): the periodic channel with the walls' own velocities, the tank with
-# mirrored ones
+# 0.35): the periodic channel with the walls' own velocities (Jacobi), the
+# tank with mirrored ones at nu dt / l0^2 = 5 (incomplete Cholesky: block
+# Jacobi on 2 ranks)
 set(MPSDEM_PARITY_VISCOUS "viscosity implicit nu 0.2 gravity 2 -9.81 0")
 foreach(host lammps liggghts)
   add_test(NAME parity_ranks_channel_viscous_${host}
            COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/parity/check.py ranks ${host} channel ${MPSDEM_PARITY_VISCOUS})
   add_test(NAME parity_ranks_tank_viscous_mirror_${host}
            COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/parity/check.py ranks ${host} tank
-                   "${MPSDEM_PARITY_VISCOUS} wall_velocity mirror")
+                   "${MPSDEM_PARITY_VISCOUS} nu 1.0 wall_velocity mirror")
 endforeach()
 add_test(NAME parity_hosts_tank_schemes
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/parity/check.py hosts tank ${MPSDEM_PARITY_SCHEME})

@@ -210,6 +210,14 @@ void PressureSolver::set_symmetric(bool symmetric)
   impl_->rows = -1;   // the next solve creates a KSP of the other type
 }
 
+void PressureSolver::set_preconditioner(const std::string &pc, long icc_below)
+{
+  if (pc == opt_.pc && icc_below == opt_.icc_below) return;
+  opt_.pc = pc;
+  opt_.icc_below = icc_below;
+  impl_->rows = -1;   // the next solve creates the KSP anew
+}
+
 SolveReport PressureSolver::solve(const SparseRows &rows, std::vector<double> &p)
 {
   SolveReport report;

@@ -51,8 +51,6 @@ struct SolverOptions {
   // preconditioner given by name (e.g. "jacobi"); empty: AMG, or ICC below
   // icc_below rows
   std::string pc;
-  // what the system is, in failure messages ("pressure Poisson equation")
-  std::string name = "pressure Poisson equation";
 };
 
 class PressureSolver {
@@ -85,6 +83,10 @@ class PressureSolver {
   // whether the next matrices are symmetric: CG if so, BiCGStab if not
   // (unless -mps_ksp_type says otherwise)
   void set_symmetric(bool symmetric);
+
+  // the next solves' preconditioner, as SolverOptions::pc and icc_below give
+  // it (a change builds a new KSP; -<prefix>pc_type still overrides it)
+  void set_preconditioner(const std::string &pc, long icc_below);
 
   // the next solve sets the preconditioner up afresh, as a solve after a
   // restart must (a restart file cannot hold the AMG hierarchy), so a run

@@ -42,15 +42,14 @@ Projection::Projection(const FluidConfig &config, MPI_Comm world)
                                  config.icc_below))
 {
   if (config.viscous_implicit) {
-    // Jacobi: the matrix is the identity plus a diagonally dominant coupling
-    // (doc/theory.md, "Implicit viscosity"); -mps_visc_pc_type overrides it
+    // the preconditioner is ViscousSolve's choice each step (Jacobi or
+    // ICC); -mps_visc_pc_type overrides it
     SolverOptions visc;
     visc.prefix = "mps_visc_";
     visc.rtol = config.rtol;
     visc.max_iterations = config.max_iterations;
     visc.reuse_steps = config.pc_reuse;   // counts solves: d per step
     visc.pc = "jacobi";
-    visc.name = "implicit viscous term";
     viscous_.reset(new ViscousSolve(world, visc));
   }
 }

@@ -1,6 +1,7 @@
 #include "mps/viscous_solve.h"
 
 #include <cstdio>
+#include <limits>
 
 #include "mps/error.h"
 #include "mps/projection.h"
@@ -58,6 +59,7 @@ void ViscousSolve::assemble(const ViscousInput &in, double dt, bool guess)
     sol_[d].assign(in.nlocal, 0.0);
   }
   int n = 0;
+  coupling_ = 0.0;
   for (int i = 0; i < in.nlocal; ++i) {
     if (row_of_[i] < 0) continue;
     const double s_i = (in.rho ? in.rho[i] : in.rho_ref) / in.rho_ref;
@@ -77,6 +79,7 @@ void ViscousSolve::assemble(const ViscousInput &in, double dt, bool guess)
       }
     }
     rows_.add(static_cast<long>(column_[i]), diag);
+    coupling_ += (diag - s_i) / s_i;
     rows_.end_row(0.0);
     for (int d = 0; d < dim; ++d) {
       rhs_[d][n] = b[d];
@@ -130,11 +133,29 @@ void ViscousSolve::update(const ViscousInput &in, Exchange &exchange, double dt)
   exchange.forward({}, {in.v});
 }
 
+// Jacobi while the viscous coupling of a row, sum_j a_ij / s_i of eq. V2
+// (dt nu f n0 on the lattice), is small: the matrix is then close to the
+// identity and Jacobi's cheap iterations win; incomplete Cholesky (ICC(1)
+// with RCM on one rank, block Jacobi with ICC(1) blocks on several) above,
+// where Jacobi's iterations grow as the square root of the coupling.  The
+// mean coupling over the rows decides; the crossover 6 was measured on the
+// 100-across cavity (doc/performance.md, "Implicit viscosity").
+void ViscousSolve::choose_preconditioner()
+{
+  constexpr double ICC_ABOVE = 6.0;
+  double local[2] = {coupling_, static_cast<double>(rows_.rows())}, global[2];
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world_);
+  mean_coupling_ = global[1] > 0.0 ? global[0] / global[1] : 0.0;
+  if (mean_coupling_ > ICC_ABOVE) solver_.set_preconditioner("", std::numeric_limits<long>::max());
+  else solver_.set_preconditioner("jacobi", 0);
+}
+
 SolveReport ViscousSolve::step(const ViscousInput &in, Exchange &exchange, double dt,
                                bool same_atoms)
 {
   number_rows(in, exchange);
   assemble(in, dt, same_atoms && change_.size() == 3 * static_cast<size_t>(in.nlocal));
+  choose_preconditioner();
   std::vector<const std::vector<double> *> b;
   std::vector<std::vector<double> *> x;
   for (int d = 0; d < in.dimension; ++d) {

@@ -47,6 +47,8 @@ class ViscousSolve {
   SolveReport step(const ViscousInput &in, Exchange &exchange, double dt, bool same_atoms = false);
 
   PressureSolver &solver() { return solver_; }
+  // mean over the rows of the last step of sum_j a_ij / s_i (eq. V2)
+  double mean_coupling() const { return mean_coupling_; }
 
   // dynamic viscosity of a fluid-fluid pair (eq. V3): the harmonic mean
   static double pair_viscosity(double mu_i, double mu_j)
@@ -58,6 +60,7 @@ class ViscousSolve {
   void number_rows(const ViscousInput &in, Exchange &exchange);
   void assemble(const ViscousInput &in, double dt, bool guess);
   void update(const ViscousInput &in, Exchange &exchange, double dt);
+  void choose_preconditioner();
 
   MPI_Comm world_;
   PressureSolver solver_;
@@ -69,6 +72,8 @@ class ViscousSolve {
   std::vector<double> solved_;     // the KSP's velocities, 3 per local+ghost particle
   std::vector<double *> solved_rows_;
   std::vector<double> change_;     // u* - (u + dt g) of the last step, 3 per local particle
+  double coupling_ = 0.0;          // sum over the local rows of sum_j a_ij / s_i
+  double mean_coupling_ = 0.0;
 };
 
 }  // namespace mps
