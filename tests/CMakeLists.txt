@@ -65,6 +65,11 @@ set(MPSDEM_PARITY_VISCOUS "viscosity implicit nu 0.2 gravity 2 -9.81 0")
 foreach(host lammps liggghts)
   add_test(NAME parity_ranks_channel_viscous_${host}
            COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/parity/check.py ranks ${host} channel ${MPSDEM_PARITY_VISCOUS})
+  # mirrored walls in the periodic channel, where atoms migrate: the wall
+  # depths must follow the atoms the host reorders after each explicit stage
+  add_test(NAME parity_ranks_channel_mirror_${host}
+           COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/parity/check.py ranks ${host} channel
+                   "wall_velocity mirror")
   add_test(NAME parity_ranks_tank_viscous_mirror_${host}
            COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/parity/check.py ranks ${host} tank
                    "${MPSDEM_PARITY_VISCOUS} nu 1.0 wall_velocity mirror")
@@ -121,6 +126,7 @@ set_tests_properties(parity_ranks_tank_schemes_lammps parity_ranks_tank_schemes_
   parity_ranks_channel_schemes_lammps parity_hosts_tank_schemes
   parity_ranks_channel_viscous_lammps parity_ranks_channel_viscous_liggghts
   parity_ranks_tank_viscous_mirror_lammps parity_ranks_tank_viscous_mirror_liggghts
+  parity_ranks_channel_mirror_lammps parity_ranks_channel_mirror_liggghts
   PROPERTIES ENVIRONMENT "MPSDEM_BUILD=${CMAKE_BINARY_DIR}" TIMEOUT 600)
 set_tests_properties(parity_ranks_lammps parity_ranks_liggghts parity_hosts
   parity_ranks_tank_lammps parity_ranks_tank_liggghts parity_hosts_tank

@@ -425,6 +425,7 @@ void FixMPS::setup(int)
   support_checked_ = false;
   projection_->request_support_check();   // counted in the first MPS step
   neighbour_build_seen_ = -1;   // the host rebuilt its lists in setup
+  explicit_build_seen_ = -1;
 }
 
 // The explicit viscous term is forward Euler of nu <lap u> (eq. 1.4): on the
@@ -660,7 +661,14 @@ void FixMPS::stage_explicit()
   // sorting happen only then); with every > 1, walls may have moved far
   const bool same_atoms = every_ == 1 && neighbour_build_seen_ == (long) neighbor->lastcall &&
                           nall_seen_ == atom->nlocal + atom->nghost;
-  projection_->explicit_stage(view_, *this, dt_mps_, same_atoms);
+  // the host rebuilds its lists between the explicit stage and the
+  // projection: atoms keep their indices since the last explicit stage only
+  // if it has not rebuilt since then (what the wall depths need)
+  const bool same_as_explicit = every_ == 1 && explicit_build_seen_ == (long) neighbor->lastcall &&
+                                explicit_nall_seen_ == atom->nlocal + atom->nghost;
+  explicit_build_seen_ = (long) neighbor->lastcall;
+  explicit_nall_seen_ = atom->nlocal + atom->nghost;
+  projection_->explicit_stage(view_, *this, dt_mps_, same_atoms, same_as_explicit);
 }
 
 void FixMPS::stage_projection()

@@ -119,6 +119,8 @@ class FixMPS : public Fix, public mps::Exchange {
   bool spacing_checked_ = false;   // l0 against the initial spacing, at the first setup
   long neighbour_build_seen_ = -1;   // host's neighbor->lastcall at the last projection
   int nall_seen_ = -1;
+  long explicit_build_seen_ = -1;   // neighbor->lastcall at the last explicit stage
+  int explicit_nall_seen_ = -1;
   long fluid_count_ = -1;
   long fluid_lost_ = 0;   // fluid particles that left the box (thermo_modify lost warn/ignore)
 

@@ -87,7 +87,8 @@ void Projection::mark_included(const ParticleView &p)
     list_rows_[i] = include_[i] && (dummy_lists || p.kind[i] != KIND_DUMMY);
 }
 
-void Projection::explicit_stage(ParticleView &p, Exchange &exchange, double dt, bool same_atoms)
+void Projection::explicit_stage(ParticleView &p, Exchange &exchange, double dt, bool same_atoms,
+                                bool same_as_explicit)
 {
   PhaseClock clock(times_);
   const double *g = cfg_.gravity;
@@ -108,10 +109,11 @@ void Projection::explicit_stage(ParticleView &p, Exchange &exchange, double dt, 
       build_neighbours(p.x, p.nlocal, p.nall, cfg_.dimension, kernel_, include_.data(), list_,
                        list_rows_.data());
     }
-    // the wall depths change only with the atoms' order (walls are rigid)
+    // the wall depths change only with the atoms' order (walls are rigid),
+    // which the host may change after each explicit stage
     // (measured on all ranks together: it forwards to the ghosts)
     if (cfg_.wall_mirror) {
-      int stale = !(same_atoms && static_cast<int>(wall_depth_.size()) == p.nall), any = 0;
+      int stale = !(same_as_explicit && static_cast<int>(wall_depth_.size()) == p.nall), any = 0;
       MPI_Allreduce(&stale, &any, 1, MPI_INT, MPI_MAX, world_);
       if (any) measure_wall_depths(p, exchange);
     }

@@ -234,7 +234,10 @@ class Projection {
   // same_atoms: the host has not rebuilt its neighbour lists (no migration,
   // sorting or new ghosts) since the last projection, so that projection's
   // pair list is refreshed at the current positions instead of rebuilt.
-  void explicit_stage(ParticleView &p, Exchange &exchange, double dt, bool same_atoms = false);
+  // same_as_explicit: nor since the last explicit stage, so the wall depths
+  // measured there (wall_mirror) still belong to the same indices.
+  void explicit_stage(ParticleView &p, Exchange &exchange, double dt, bool same_atoms = false,
+                      bool same_as_explicit = false);
 
   // PND at x*, free surface, PPE, correction u = u* - dt/rho grad P, and
   // x = x* + dt (u - u*); ghosts get the corrected x and u.
