@@ -907,6 +907,7 @@ void FixMPS::write_restart(FILE *fp)
   // the AMG hierarchy, nor its age): the writing run starts afresh too, so
   // both continue alike.  Every rank gets here.
   projection_->solver().reset_preconditioner();
+  if (mps::ViscousSolve *visc = projection_->viscous_solve()) visc->restart_state();
   if (comm->me != 0) return;
   const double values[1] = {dt_mps_};
   const int size = sizeof(values);

@@ -47,6 +47,13 @@ class ViscousSolve {
   SolveReport step(const ViscousInput &in, Exchange &exchange, double dt, bool same_atoms = false);
 
   PressureSolver &solver() { return solver_; }
+  // the next step starts as after a restart: a fresh preconditioner and no
+  // starting guess from this step (a restart file holds neither)
+  void restart_state()
+  {
+    solver_.reset_preconditioner();
+    change_.clear();
+  }
   // mean over the rows of the last step of sum_j a_ij / s_i (eq. V2)
   double mean_coupling() const { return mean_coupling_; }
 
