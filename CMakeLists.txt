@@ -34,6 +34,7 @@ add_library(mpsdem_numerics STATIC
   src/mps/pressure_solver.cpp
   src/mps/projection.cpp
   src/mps/surface_pressure.cpp
+  src/mps/viscous_solve.cpp
   src/mps/schemes.cpp
   src/mps/variable_density.cpp
   src/mps/bodies.cpp
