@@ -62,6 +62,7 @@ set(MPSDEM_HOST_SOURCES
   src/host/register_styles.cpp
   src/host/compat.cpp
   src/host/keywords.cpp
+  src/host/host_errors.cpp
   src/host/main.cpp)
 
 # ---- LAMMPS launcher --------------------------------------------------------

@@ -61,9 +61,9 @@ namespace mpsdem {
 // hosts (LAMMPS's fmt-style variadic overloads do not exist in LIGGGHTS).
 std::string format(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 
-// error->all / error->one with a composed message.  The text is kept in
-// static storage first: the host may still read it while it shuts down
-// (LIGGGHTS printed freed memory when handed a temporary's c_str()).
+// error->all / error->one with a composed message, kept in static storage
+// until the host exits.  (The unreadable second line LIGGGHTS once printed
+// after an error was its own special message, a freed string: host_errors.cpp.)
 [[noreturn]] void fail_all(LAMMPS_NS::Error *error, const char *file, int line, const std::string &msg);
 [[noreturn]] void fail_one(LAMMPS_NS::Error *error, const char *file, int line, const std::string &msg);
 

@@ -84,6 +84,7 @@ FixMPSSolid::FixMPSSolid(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg
                       "bodies' contact spheres (one host granular sphere per body)");
 
   time_integrate = 0;
+  create_attribute = 1;   // atoms the host inserts during a run: zeroed state (set_arrays)
   peratom_flag = 1;
   size_peratom_cols = FORCE_COLUMNS;
   peratom_freq = 1;
@@ -103,11 +104,18 @@ FixMPSSolid::FixMPSSolid(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg
     for (int k = 0; k < FORCE_COLUMNS; ++k) force_[i][k] = 0.0;
     for (int k = 0; k < START_COLUMNS; ++k) start_[i][k] = 0.0;
   }
+  // one set of hydrodynamic forces per atom: a second fix on the same group
+  // would add its forces to the first one's
+  for (int k = 0; k < modify->nfix; ++k) {
+    Fix *f = modify->fix[k];
+    if (f != this && std::strcmp(f->style, "mps/solid") == 0 && f->igroup == igroup)
+      mpsdem::fail_all(error, FLERR, format(
+          "fix mps/solid: fix %s already couples group '%s'; the forces of both fixes would act "
+          "on its atoms: give each solid group one fix mps/solid (unfix the other first)",
+          f->id, group->names[igroup]));
+  }
   index_bodies();
   size_array_rows = bodies_.count();
-  if (bodies_.count() == 0)
-    mpsdem::fail_all(error, FLERR, format("fix mps/solid: group '%s' has no atoms; create the "
-                                          "solid atoms before the fix", group->names[igroup]));
   fluid_->attach(this);
   if (comm->me == 0) {
     const char *what = model_ == 4   ? "improved two-fluid, contacts on one sphere per body"
@@ -122,6 +130,12 @@ FixMPSSolid::FixMPSSolid(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg
         fluid_id_.c_str());
     if (screen) fputs(msg.c_str(), screen);
     if (logfile) fputs(msg.c_str(), logfile);
+    if (bodies_.count() == 0) {
+      const std::string empty = format("fix mps/solid: group %s is empty; bodies join as the host "
+                                       "inserts them\n", group->names[igroup]);
+      if (screen) fputs(empty.c_str(), screen);
+      if (logfile) fputs(empty.c_str(), logfile);
+    }
   }
 }
 
@@ -191,6 +205,71 @@ void FixMPSSolid::index_bodies()
   for (int i = 0; i < atom->nlocal; ++i)
     if (atom->mask[i] & groupbit) keys.push_back(body_key(i));
   bodies_.build(keys, world);
+  long mine = static_cast<long>(keys.size());
+  MPI_Allreduce(&mine, &indexed_atoms_, 1, MPI_LONG, MPI_SUM, world);
+  created_ = false;
+}
+
+// once per MPS step: the host inserted solid atoms (set_arrays saw them) or
+// some are gone (the count fell); one reduction of two numbers
+void FixMPSSolid::follow_bodies()
+{
+  long mine[2] = {0, created_ ? 1 : 0}, all[2] = {0, 0};
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->mask[i] & groupbit) ++mine[0];
+  MPI_Allreduce(mine, all, 2, MPI_LONG, MPI_SUM, world);
+  if (all[0] != indexed_atoms_ || all[1] > 0) reindex("during the run");
+}
+
+// the bodies from the atoms as they are now; when is null at the start of
+// the first run (the full checks follow), else bodies that joined are
+// checked and the change is logged.  Bodies that left: removed by the host
+// on purpose (delete_atoms, fix evaporate: atom->natoms follows them) or
+// lost through a non-periodic boundary (it does not), which follows
+// thermo_modify lost
+void FixMPSSolid::reindex(const char *when)
+{
+  const mps::BodyIndex before = bodies_;
+  index_bodies();
+  size_array_rows = bodies_.count();
+  std::vector<int> joined;
+  for (int b = 0; b < bodies_.count(); ++b)
+    if (before.row(bodies_.key(b)) < 0) joined.push_back(b);
+  long left = 0, example = -1;
+  for (int b = 0; b < before.count(); ++b)
+    if (bodies_.row(before.key(b)) < 0) {
+      ++left;
+      if (example < 0) example = before.key(b);
+    }
+  update_bodies();   // the per-body table in the new rows
+  if (!when) return;
+  if (left > 0) {
+    long long mine = atom->nlocal, all = 0;
+    MPI_Allreduce(&mine, &all, 1, MPI_LONG_LONG, MPI_SUM, world);
+    const bool lost = all < static_cast<long long>(atom->natoms);
+    const mpsdem::LostAtoms policy = lost ? mpsdem::lost_atoms(lmp) : mpsdem::LostAtoms::IGNORE;
+    const char *by = body_by_atom_ ? "atom ID" : "molecule ID";
+    if (policy == mpsdem::LostAtoms::ERROR)
+      mpsdem::fail_all(error, FLERR, format(
+          "fix mps/solid: %ld bodies (e.g. %s %ld) left the box through a non-periodic boundary by "
+          "step %ld; keep the solids inside the walls, or give 'thermo_modify lost warn' (or "
+          "ignore) to go on without them", left, by, example, (long) update->ntimestep));
+    if (policy == mpsdem::LostAtoms::WARN && comm->me == 0)
+      error->warning(FLERR, format("fix mps/solid: %ld bodies (e.g. %s %ld) left the box by step "
+                                   "%ld (thermo_modify lost warn); the run goes on without them",
+                                   left, by, example, (long) update->ntimestep).c_str());
+  }
+  if (!joined.empty()) {
+    if (in_ppe()) check_joined_atoms(joined);
+    else check_spheres(&joined);
+  }
+  bodies_joined_ += static_cast<long>(joined.size());
+  bodies_left_ += left;
+  if ((joined.empty() && left == 0) || comm->me != 0) return;
+  const std::string msg = format("fix mps/solid: step %ld, %s: %d bodies, %ld joined, %ld left\n",
+                                 (long) update->ntimestep, when, bodies_.count(),
+                                 static_cast<long>(joined.size()), left);
+  if (logfile) fputs(msg.c_str(), logfile);
 }
 
 void FixMPSSolid::init()
@@ -218,6 +297,20 @@ void FixMPSSolid::init()
   if (any)
     error->all(FLERR, "fix mps/solid: an atom of the solid group is also in the fluid, wall or "
                       "dummy group of fix mps; make the groups disjoint");
+  // no atom in two fixes mps/solid (their forces would add up)
+  for (int k = 0; k < modify->nfix; ++k) {
+    Fix *f = modify->fix[k];
+    if (f == this || std::strcmp(f->style, "mps/solid") != 0) continue;
+    int shared = 0, anywhere = 0;
+    for (int i = 0; i < atom->nlocal && !shared; ++i)
+      if ((atom->mask[i] & groupbit) && (atom->mask[i] & f->groupbit)) shared = 1;
+    MPI_Allreduce(&shared, &anywhere, 1, MPI_INT, MPI_MAX, world);
+    if (anywhere || f->igroup == igroup)
+      mpsdem::fail_all(error, FLERR, format(
+          "fix mps/solid: atoms of group '%s' are also in group '%s' of fix mps/solid %s; the "
+          "forces of both fixes would act on them: make the solid groups disjoint",
+          group->names[igroup], group->names[f->igroup], f->id));
+  }
   check_integrators();
 }
 
@@ -248,18 +341,14 @@ void FixMPSSolid::check_integrators()
 
 void FixMPSSolid::setup(int vflag)
 {
-  std::vector<long> before;
-  const int nbody = bodies_.count();
-  index_bodies();
-  if (bodies_.count() != nbody)
-    mpsdem::fail_all(error, FLERR, format("fix mps/solid: the solid group now holds %d bodies, not the "
-                                          "%d the fix was defined with; define the fix again",
-                                          bodies_.count(), nbody));
+  // bodies created, deleted or regrouped since the last run join and leave
+  // here; the first run checks all of them below
+  reindex(overlap_checked_ ? "at the start of the run" : nullptr);
   if (in_ppe()) {
     check_bodies();
-    if (!overlap_checked_) check_overlap();
+    if (!overlap_checked_) check_overlap(nullptr);
   } else if (!overlap_checked_) {
-    check_spheres();
+    check_spheres(nullptr);
   }
   overlap_checked_ = true;
   check_dem_step();
@@ -344,14 +433,32 @@ void FixMPSSolid::check_bodies()
   }
 }
 
-// at the start: no fluid atom inside a body (closer than l0/2 to a solid atom)
-void FixMPSSolid::check_overlap()
+// bodies the host inserted during a run (one-atom grains, clusters):
+// their spacing, and no water inside them
+void FixMPSSolid::check_joined_atoms(const std::vector<int> &joined)
+{
+  check_bodies();
+  check_overlap(&joined);
+}
+
+// at the start (joined null), or for the bodies that joined: no fluid atom
+// inside a body (closer than l0/2 to a solid atom)
+void FixMPSSolid::check_overlap(const std::vector<int> *joined)
 {
   const double l0 = fluid_->l0();
   const int nall = atom->nlocal + atom->nghost;
+  std::vector<char> checked(joined ? bodies_.count() : 0, 0);
+  if (joined)
+    for (int b : *joined) checked[b] = 1;
+  auto solid = [&](int i) {
+    if (!(atom->mask[i] & groupbit)) return false;
+    if (!joined) return true;
+    const int b = bodies_.row(body_key(i));
+    return b >= 0 && checked[b];
+  };
   std::vector<int> include(nall, 0);
   for (int i = 0; i < nall; ++i)
-    include[i] = (atom->mask[i] & groupbit) || fluid_->kind_of_fluid_groups(i) == mps::KIND_FLUID;
+    include[i] = solid(i) || fluid_->kind_of_fluid_groups(i) == mps::KIND_FLUID;
   mps::Kernel kernel(mps::KernelType::Traditional, 0.5 * l0);
   mps::NeighbourList list;
   long inside = 0;
@@ -365,7 +472,7 @@ void FixMPSSolid::check_overlap()
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!include[i] || (atom->mask[i] & groupbit)) continue;
     for (int k = list.start[i]; k < list.start[i + 1]; ++k)
-      if (atom->mask[list.index[k]] & groupbit) {
+      if (solid(list.index[k])) {
         ++inside;
         break;
       }
@@ -376,11 +483,15 @@ void FixMPSSolid::check_overlap()
   MPI_Allreduce(&coincident, &any_coincident, 1, MPI_INT, MPI_MAX, world);
   if (total > 0 || any_coincident)
     mpsdem::fail_all(error, FLERR, format(
-        "fix mps/solid: %s closer than l0/2 = %g to solid atoms at the start: the bodies were "
-        "created on top of the water; turn the fluid atoms inside each body into solid atoms "
-        "(set region ... type ...) or delete them before the run",
+        "fix mps/solid: %s closer than l0/2 = %g to solid atoms %s: the bodies were "
+        "created on top of the water; %s",
         any_coincident ? "fluid atoms sit at the positions of solid atoms, or" :
-                         format("%ld fluid atoms lie", total).c_str(), 0.5 * l0));
+                         format("%ld fluid atoms lie", total).c_str(), 0.5 * l0,
+        joined ? format("the host inserted at step %ld", (long) update->ntimestep).c_str()
+               : "at the start",
+        joined ? "insert them above the water surface, or in a region the water does not fill"
+               : "turn the fluid atoms inside each body into solid atoms (set region ... type "
+                 "...) or delete them before the run"));
 }
 
 // DEM step against the Hertz contact time of two bodies (doc/coupling.md,
@@ -453,6 +564,7 @@ void FixMPSSolid::record_window_start()
 void FixMPSSolid::predict(const double gravity[3], double dt_mps, std::vector<double> &shift,
                           std::vector<double> &velocity)
 {
+  follow_bodies();
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(atom->mask[i] & groupbit)) continue;
     double d[3];
@@ -477,6 +589,7 @@ void FixMPSSolid::take(const mps::SolidAccelerations &acc)
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(atom->mask[i] & groupbit)) continue;
     const int b = bodies_.row(body_key(i));
+    if (b < 0) continue;   // not indexed yet (follow_bodies ran in predict)
     const double *t = &table_[static_cast<size_t>(b) * mps::BODY_COLUMNS];
     const double m = t[mps::BODY_ATOMS] > 0.0 ? t[mps::BODY_MASS] / t[mps::BODY_ATOMS] : atom->rmass[i];
     for (int c = 0; c < 3; ++c) {
@@ -577,6 +690,18 @@ void FixMPSSolid::grow_arrays(int nmax)
   memory->grow(force_, nmax, FORCE_COLUMNS, "mps/solid:force");
   memory->grow(start_, nmax, START_COLUMNS, "mps/solid:start");
   array_atom = force_;
+}
+
+// an atom a host fix creates during a run (fix pour, deposit, insert/*):
+// no held force, and its window starts where it was created
+void FixMPSSolid::set_arrays(int i)
+{
+  for (int k = 0; k < FORCE_COLUMNS; ++k) force_[i][k] = 0.0;
+  for (int c = 0; c < 3; ++c) {
+    start_[i][c] = atom->x[i][c];
+    start_[i][3 + c] = atom->v[i][c];
+  }
+  if (atom->mask[i] & groupbit) created_ = true;
 }
 
 void FixMPSSolid::copy_arrays(int i, int j, int)

@@ -31,6 +31,7 @@ class FixMPSSolid : public Fix {
 
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
   int pack_exchange(int, double *) override;
   int unpack_exchange(int, double *) override;
   int pack_restart(int, double *) override;
@@ -72,9 +73,13 @@ class FixMPSSolid : public Fix {
   void parse_arguments(int narg, char **arg);
   long body_key(int i) const;
   void index_bodies();
+  // the bodies follow the atoms the host inserts and removes during a run
+  // (doc/coupling.md "Bodies that join and leave"): checked once per MPS step
+  void follow_bodies();
+  void reindex(const char *when);
   void check_integrators();
   void check_bodies();
-  void check_overlap();
+  void check_overlap(const std::vector<int> *joined);
   void check_dem_step();
   void record_window_start();
   void update_bodies();
@@ -88,7 +93,9 @@ class FixMPSSolid : public Fix {
     double eps;
     double q[3];   // cell centre relative to the sphere's, minimum image
   };
-  void check_spheres();
+  // joined: the body rows to check; null, all of them at the start of the first run
+  void check_spheres(const std::vector<int> *joined);
+  void check_joined_atoms(const std::vector<int> &joined);
   void gather_spheres();
   void find_overlaps();
 
@@ -105,6 +112,9 @@ class FixMPSSolid : public Fix {
   bool overlap_checked_ = false;
 
   mps::BodyIndex bodies_;
+  long indexed_atoms_ = 0;           // solid atoms on all ranks when the bodies were indexed
+  bool created_ = false;             // this rank created a solid atom since then (set_arrays)
+  long bodies_joined_ = 0, bodies_left_ = 0;   // over the run, for the log
   std::vector<double> table_;        // per body, mps::BodyColumn
   double totals_[6] = {0, 0, 0, 0, 0, 0};   // mean hydrodynamic and contact force per body
 

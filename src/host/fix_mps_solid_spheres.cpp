@@ -45,7 +45,9 @@ void FixMPSSolid::gather_spheres()
   std::vector<double> mine(static_cast<size_t>(n) * SPHERE_VALUES, 0.0), all(mine.size(), 0.0);
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(atom->mask[i] & groupbit)) continue;
-    double *s = &mine[static_cast<size_t>(bodies_.row(body_key(i))) * SPHERE_VALUES];
+    const int row = bodies_.row(body_key(i));
+    if (row < 0) continue;   // inserted since the MPS step began: joins at the next one
+    double *s = &mine[static_cast<size_t>(row) * SPHERE_VALUES];
     for (int c = 0; c < 3; ++c) {
       s[c] = atom->x[i][c];
       s[3 + c] = atom->v[i][c];
@@ -78,6 +80,7 @@ void FixMPSSolid::gather_spheres()
 void FixMPSSolid::find_overlaps()
 {
   overlaps_.clear();
+  if (spheres_.empty()) return;
   const int dim = domain->dimension;
   const double l0 = fluid_->l0();
   const int n = atom->nlocal + atom->nghost;
@@ -98,6 +101,7 @@ void FixMPSSolid::find_overlaps()
   };
   std::vector<std::vector<int>> bins(static_cast<size_t>(cells[0]) * cells[1] * cells[2]);
   for (size_t h = 0; h < spheres_.size(); ++h) {
+    if (spheres_[h].radius <= 0.0) continue;   // deleted since the MPS step began
     int k[3] = {0, 0, 0};
     for (int c = 0; c < dim; ++c) k[c] = cell_of(spheres_[h].x, c);
     bins[(static_cast<size_t>(k[2]) * cells[1] + k[1]) * cells[0] + k[0]].push_back(static_cast<int>(h));
@@ -150,6 +154,7 @@ void FixMPSSolid::find_overlaps()
 void FixMPSSolid::exchange_momentum(double dt_mps, std::vector<double> &viscosity)
 {
   const double t0 = MPI_Wtime();
+  follow_bodies();   // spheres the host inserted or removed since the last MPS step
   const int dim = domain->dimension, n = bodies_.count();
   const double l0 = fluid_->l0(), rho_l = fluid_->fluid_density();
   const double m_water = rho_l * std::pow(l0, dim) * slab_depth();
@@ -175,10 +180,9 @@ void FixMPSSolid::exchange_momentum(double dt_mps, std::vector<double> &viscosit
               &all[static_cast<size_t>(b + 1) * mps::SphereExchange::VALUES], ex[b].raw());
     const Sphere &s = spheres_[b];
     const double inertia = mps::sphere_inertia(s.mass, s.radius, dim);
-    if (s.mass <= 0.0)
-      mpsdem::fail_all(error, FLERR, format("fix mps/solid: sphere %ld is gone (it left the box "
-                                            "through a non-periodic boundary, or was deleted); "
-                                            "keep the spheres inside the walls", bodies_.key(b)));
+    if (s.mass <= 0.0)   // follow_bodies indexed exactly the spheres present
+      mpsdem::fail_all(error, FLERR, format("fix mps/solid: sphere %ld has mass %g; give every "
+                                            "sphere a positive mass", bodies_.key(b), s.mass));
     if (!ex[b].solve(s.mass, inertia, s.v, s.omega, &v_new[3 * b], &w_new[3 * b]))
       mpsdem::fail_all(error, FLERR, format("fix mps/solid: the momentum exchange of sphere %ld "
                                             "is singular (mass %g, radius %g)", bodies_.key(b),
@@ -216,6 +220,7 @@ void FixMPSSolid::exchange_momentum(double dt_mps, std::vector<double> &viscosit
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(atom->mask[i] & groupbit)) continue;
     const int b = bodies_.row(body_key(i));
+    if (b < 0) continue;
     const Sphere &s = spheres_[b];
     const double inertia = mps::sphere_inertia(s.mass, s.radius, dim);
     for (int c = 0; c < 3; ++c) {
@@ -298,7 +303,9 @@ void FixMPSSolid::after_projection(double dt_mps)
   }
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(atom->mask[i] & groupbit)) continue;
-    const double *s = &all[static_cast<size_t>(bodies_.row(body_key(i))) * W];
+    const int b = bodies_.row(body_key(i));
+    if (b < 0) continue;   // inserted during this MPS step: no force yet
+    const double *s = &all[static_cast<size_t>(b) * W];
     for (int c = 0; c < 3; ++c) {
       force_[i][F_PRESSURE + c] = s[c];
       force_[i][F_TOTAL + c] = force_[i][F_EXCHANGE + c] + s[c];
@@ -308,30 +315,39 @@ void FixMPSSolid::after_projection(double dt_mps)
   fluid_->add_coupling_time(MPI_Wtime() - t0);
 }
 
-// at the start: spheres large against l0, masses that match rho, no sphere
-// inside another or in a wall
-void FixMPSSolid::check_spheres()
+// at the start (joined null): spheres large against l0, masses that match
+// rho, no sphere inside another or in a wall; for the spheres the host
+// inserted during a run (joined: their rows) the same but the overlaps
+// between spheres, which the host's insertion avoids
+void FixMPSSolid::check_spheres(const std::vector<int> *joined)
 {
   const int dim = domain->dimension;
   const double l0 = fluid_->l0();
   gather_spheres();
   const int n = static_cast<int>(spheres_.size());
-  for (int b = 0; b < n; ++b) {
+  std::vector<int> rows;
+  if (joined) rows = *joined;
+  else for (int b = 0; b < n; ++b) rows.push_back(b);
+  const std::string when = joined ? format("inserted by step %ld", (long) update->ntimestep)
+                                  : std::string("at the start");
+  for (int b : rows) {
     const Sphere &s = spheres_[b];
     if (2.0 * s.radius < 2.0 * l0 * (1.0 - 1e-9))
       mpsdem::fail_all(error, FLERR, format(
-          "fix mps/solid: sphere %ld has diameter %g, less than 2 l0 = %g: Model %d needs spheres "
-          "that cover several water particles; use model 1 or 4 (clusters of MPS atoms) for "
-          "grains this small, or refine l0", bodies_.key(b), 2.0 * s.radius, 2.0 * l0, model_));
+          "fix mps/solid: sphere %ld (%s) has diameter %g, less than 2 l0 = %g: Model %d needs "
+          "spheres that cover several water particles; use model 1 or 4 (clusters of MPS atoms) "
+          "for grains this small, or refine l0", bodies_.key(b), when.c_str(), 2.0 * s.radius,
+          2.0 * l0, model_));
     const double volume = mps::sphere_volume(s.radius, dim) * slab_depth();
     if (rho_ > 0.0 && std::fabs(s.mass / (rho_ * volume) - 1.0) > 1e-3)
       mpsdem::fail_all(error, FLERR, format(
-          "fix mps/solid: sphere %ld has mass %g, not rho %s = %g: the water it displaces is "
-          "weighed against it; set its mass (set ... mass %g)%s", bodies_.key(b), s.mass,
+          "fix mps/solid: sphere %ld (%s) has mass %g, not rho %s = %g: the water it displaces "
+          "is weighed against it; set its mass (set ... mass %g, or the insertion's density)%s",
+          bodies_.key(b), when.c_str(), s.mass,
           dim == 2 ? format("pi r^2 depth (depth %g)", slab_depth()).c_str() : "4/3 pi r^3",
           rho_ * volume, rho_ * volume,
           dim == 2 ? ", or give the slab's depth with the keyword 'depth'" : ""));
-    for (int h = b + 1; h < n; ++h) {
+    for (int h = b + 1; h < n && !joined; ++h) {
       const Sphere &o = spheres_[h];
       double d2 = 0.0;
       for (int c = 0; c < dim; ++c) {
@@ -354,7 +370,8 @@ void FixMPSSolid::check_spheres()
   for (int i = 0; i < atom->nlocal; ++i) {
     const int kind = fluid_->kind_of_fluid_groups(i);
     if (kind != mps::KIND_WALL && kind != mps::KIND_DUMMY) continue;
-    for (const Sphere &s : spheres_) {
+    for (int b : rows) {
+      const Sphere &s = spheres_[b];
       double d2 = 0.0;
       for (int c = 0; c < dim; ++c) d2 += (atom->x[i][c] - s.x[c]) * (atom->x[i][c] - s.x[c]);
       if (d2 < s.radius * s.radius * (1.0 - 1e-6)) {
@@ -367,7 +384,9 @@ void FixMPSSolid::check_spheres()
   MPI_Allreduce(&inside, &total, 1, MPI_LONG, MPI_SUM, world);
   if (total > 0)
     mpsdem::fail_all(error, FLERR, format(
-        "fix mps/solid: %ld wall or dummy particles lie inside the spheres at the start: a "
-        "sphere overlaps a wall; move the spheres at least their radius away from the wall "
-        "particles", total));
+        "fix mps/solid: %ld wall or dummy particles lie inside the spheres %s: a sphere "
+        "overlaps a wall; %s", total, when.c_str(),
+        joined ? "keep the insertion region at least the largest radius away from the wall "
+                 "particles"
+               : "move the spheres at least their radius away from the wall particles"));
 }
