@@ -35,6 +35,13 @@ def case_input(infile, host):
     return infile
 
 
+def screen_target(host):
+    """The -screen argument: none, but a file on LIGGGHTS, whose insertion
+    fixes (insert/pack with insert_every) crash in Region::reset_random under
+    -screen none (doc/coupling.md)."""
+    return "screen.txt" if host == "liggghts" else "none"
+
+
 def mpirun_prefix(np):
     if np <= 1:
         return []
@@ -61,7 +68,7 @@ def run_lammps(host, np, infile, variables, rundir, log="log.mps", plain=False):
     """Runs the launcher (plain: the host's own executable); returns (returncode,
     wall seconds, log text)."""
     cmd = mpirun_prefix(np) + [launcher(host, plain), "-in", infile, "-log", log, "-echo", "none",
-                               "-screen", "none"]
+                               "-screen", screen_target(host)]
     # the examples include ${potentials}/..., by default relative to examples/<case>
     # and may pick the host's own commands by ${host} (e.g. include dem.${host})
     variables = dict(variables, potentials=os.path.join(ROOT, "potentials"), host=host)
@@ -447,7 +454,8 @@ def run_in_folder(host, source, files, folder, variables, infile, dump_format=No
     if dump_format:
         with open(os.path.join(folder, "format.in"), "w") as f:
             f.write(f"dump_modify d format {'line ' if host == 'lammps' else ''}\"{dump_format}\"\n")
-    cmd = mpirun_prefix(np) + [launcher(host), "-in", infile, "-log", "log.run", "-screen", "none"]
+    cmd = mpirun_prefix(np) + [launcher(host), "-in", infile, "-log", "log.run",
+                               "-screen", screen_target(host)]
     for key, value in variables.items():
         cmd += ["-var", key, str(value)]
     proc = subprocess.run(cmd, cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,

@@ -235,29 +235,50 @@ void FixMPSSolid::reindex(const char *when)
   std::vector<int> joined;
   for (int b = 0; b < bodies_.count(); ++b)
     if (before.row(bodies_.key(b)) < 0) joined.push_back(b);
-  long left = 0, example = -1;
-  for (int b = 0; b < before.count(); ++b)
-    if (bodies_.row(before.key(b)) < 0) {
-      ++left;
-      if (example < 0) example = before.key(b);
+  // a body that left was lost when it was last seen heading out through a
+  // fixed boundary face (the same rows on every rank)
+  long left = 0, lost = 0, example = -1;
+  const std::vector<double> seen = last_seen_;
+  for (int b = 0; b < before.count(); ++b) {
+    if (bodies_.row(before.key(b)) >= 0) continue;
+    ++left;
+    if (static_cast<size_t>(7 * b + 6) < seen.size() && seen[7 * b + 6] >= 0.0) {
+      const double *s = &seen[7 * b];
+      const double t = (static_cast<double>(update->ntimestep) - s[6]) * update->dt;
+      bool out = false;
+      for (int c = 0; c < domain->dimension; ++c) {
+        const double x = s[c] + s[3 + c] * t;
+        if ((domain->boundary[c][0] == 1 && x < domain->boxlo[c]) ||
+            (domain->boundary[c][1] == 1 && x > domain->boxhi[c]))
+          out = true;
+      }
+      if (out) {
+        ++lost;
+        if (example < 0) example = before.key(b);
+      }
     }
+  }
+  std::vector<double> remapped(7 * static_cast<size_t>(bodies_.count()), -1.0);
+  for (int b = 0; b < before.count(); ++b) {
+    const int now = bodies_.row(before.key(b));
+    if (now >= 0 && static_cast<size_t>(7 * b + 6) < seen.size())
+      std::copy(&seen[7 * b], &seen[7 * b] + 7, &remapped[7 * static_cast<size_t>(now)]);
+  }
+  last_seen_.swap(remapped);
   update_bodies();   // the per-body table in the new rows
   if (!when) return;
-  if (left > 0) {
-    long long mine = atom->nlocal, all = 0;
-    MPI_Allreduce(&mine, &all, 1, MPI_LONG_LONG, MPI_SUM, world);
-    const bool lost = all < static_cast<long long>(atom->natoms);
-    const mpsdem::LostAtoms policy = lost ? mpsdem::lost_atoms(lmp) : mpsdem::LostAtoms::IGNORE;
+  if (lost > 0) {
+    const mpsdem::LostAtoms policy = mpsdem::lost_atoms(lmp);
     const char *by = body_by_atom_ ? "atom ID" : "molecule ID";
     if (policy == mpsdem::LostAtoms::ERROR)
       mpsdem::fail_all(error, FLERR, format(
-          "fix mps/solid: %ld bodies (e.g. %s %ld) left the box through a non-periodic boundary by "
+          "fix mps/solid: %ld bodies (e.g. %s %ld) left the box through a fixed boundary by "
           "step %ld; keep the solids inside the walls, or give 'thermo_modify lost warn' (or "
-          "ignore) to go on without them", left, by, example, (long) update->ntimestep));
+          "ignore) to go on without them", lost, by, example, (long) update->ntimestep));
     if (policy == mpsdem::LostAtoms::WARN && comm->me == 0)
       error->warning(FLERR, format("fix mps/solid: %ld bodies (e.g. %s %ld) left the box by step "
                                    "%ld (thermo_modify lost warn); the run goes on without them",
-                                   left, by, example, (long) update->ntimestep).c_str());
+                                   lost, by, example, (long) update->ntimestep).c_str());
   }
   if (!joined.empty()) {
     if (in_ppe()) check_joined_atoms(joined);
@@ -661,6 +682,17 @@ void FixMPSSolid::update_bodies()
   atoms.f_total = ft.data();
   atoms.mps = mps_atom.data();
   mps::body_table(atoms, bodies_.count(), fluid_->gravity(), domain->dimension, world, table_);
+  const size_t rows = static_cast<size_t>(bodies_.count());
+  if (last_seen_.size() != 7 * rows) last_seen_.assign(7 * rows, -1.0);
+  for (size_t b = 0; b < rows; ++b) {
+    const double *t = &table_[b * mps::BODY_COLUMNS];
+    if (t[mps::BODY_MASS] <= 0.0) continue;
+    for (int c = 0; c < 3; ++c) {
+      last_seen_[7 * b + c] = t[mps::BODY_XCM + c];
+      last_seen_[7 * b + 3 + c] = t[mps::BODY_VCM + c];
+    }
+    last_seen_[7 * b + 6] = static_cast<double>(update->ntimestep);
+  }
   for (double &t : totals_) t = 0.0;
   const int nbody = bodies_.count();
   for (int b = 0; b < nbody; ++b)

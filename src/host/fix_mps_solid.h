@@ -115,6 +115,9 @@ class FixMPSSolid : public Fix {
   long indexed_atoms_ = 0;           // solid atoms on all ranks when the bodies were indexed
   bool created_ = false;             // this rank created a solid atom since then (set_arrays)
   long bodies_joined_ = 0, bodies_left_ = 0;   // over the run, for the log
+  // each body's centre and velocity when last seen (step), by row: whether a
+  // body that left went through a fixed boundary
+  std::vector<double> last_seen_;
   std::vector<double> table_;        // per body, mps::BodyColumn
   double totals_[6] = {0, 0, 0, 0, 0, 0};   // mean hydrodynamic and contact force per body
 
