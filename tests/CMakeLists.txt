@@ -178,3 +178,18 @@ list(APPEND MPSDEM_SPHERE_TESTS spheres_momentum_np2_lammps spheres_neutral_mode
   spheres_neutral_model3_liggghts spheres_sinking_lammps spheres_periodic_np2_lammps
   spheres_periodic_liggghts)
 set_tests_properties(${MPSDEM_SPHERE_TESTS} PROPERTIES ENVIRONMENT "${MPSDEM_ENV}" TIMEOUT 600)
+
+# grains that the host pours into the water during the run (fix mps/solid
+# model 3, examples/pour at a quick size): LIGGGHTS insert/pack, LAMMPS fix
+# pour and fix deposit; 1 and 2 ranks
+foreach(host lammps liggghts)
+  foreach(test momentum parity restart errors lost)
+    add_test(NAME pour_${test}_${host}
+             COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/pour/check.py ${test} ${host})
+    list(APPEND MPSDEM_POUR_TESTS pour_${test}_${host})
+  endforeach()
+  add_test(NAME pour_momentum_np2_${host}
+           COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/pour/check.py momentum ${host} 2)
+  list(APPEND MPSDEM_POUR_TESTS pour_momentum_np2_${host})
+endforeach()
+set_tests_properties(${MPSDEM_POUR_TESTS} PROPERTIES ENVIRONMENT "${MPSDEM_ENV}" TIMEOUT 600)

@@ -8,7 +8,9 @@ with h5py: particle count = atom count, unique IDs, finite fields, time
 attributes; every DataItem of the .xdmf must name an existing dataset of the
 right shape, the Polyvertex topology must list one vertex per particle (the
 "vertices" dataset, 0..n-1); 2 ranks must give the same IDs and positions as
-1 rank.  A missing fix mps must stop the run with a message that says so.
+1 rank.  Every particle carries its radius (l0/2 here) and body (molecule
+ID, 0 without them).  A missing fix mps must stop the run with a message
+that says so.
 
 usage: dump_h5_check.py --bin BUILD/bin [--keep DIR]
 """
@@ -109,7 +111,8 @@ def check_xdmf(workdir, h5):
             assert h5[path].shape == dims, "%s: shape %s, xdmf says %s" % (path, h5[path].shape, dims)
             assert dims[0] == n
         names = {a.get("Name") for a in g.findall("Attribute")}
-        assert names == {"velocity", "pressure", "density", "type", "surface", "id"}, names
+        assert names == {"velocity", "pressure", "density", "type", "surface", "id", "radius",
+                         "body"}, names
 
 
 def check_file(workdir, natoms):
@@ -133,6 +136,10 @@ def check_file(workdir, natoms):
             assert abs(g.attrs["time"] - DT * s) < 1e-12, "step %d: time %g" % (s, g.attrs["time"])
             assert set(np.unique(g["surface"][()])) <= {0, 1}
             assert set(np.unique(g["type"][()])) == {1, 2, 3}
+            # the data file's diameter l0, and no molecule IDs (atom_style sphere)
+            assert g["radius"].shape == (n,) and np.all(g["radius"][()] == 0.5 * L0), \
+                "step %d: radius is not l0/2" % s
+            assert g["body"].shape == (n,) and np.all(g["body"][()] == 0), "step %d: body is not 0" % s
             order = np.argsort(ids)
             out[s] = (ids[order], g["x"][()][order], g["pressure"][()][order])
         check_xdmf(workdir, h5)

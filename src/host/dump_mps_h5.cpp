@@ -61,7 +61,8 @@ void DumpMPSH5::write()
   const double *p = fix_->pressure(), *n = fix_->number_density(), *s = fix_->free_surface();
 
   x_.clear(); v_.clear(); pressure_.clear(); density_.clear();
-  type_.clear(); surface_.clear(); id_.clear(); force_.clear();
+  type_.clear(); surface_.clear(); id_.clear(); force_.clear(); radius_.clear(); body_.clear();
+  const double half_l0 = 0.5 * fix_->l0();   // atoms without a radius
   const std::vector<FixMPSSolid *> &solids = fix_->solids();
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
@@ -74,6 +75,8 @@ void DumpMPSH5::write()
     type_.push_back(atom->type[i]);
     surface_.push_back(s[i] > 0.5 ? 1 : 0);
     id_.push_back(static_cast<std::int64_t>(atom->tag[i]));
+    radius_.push_back(atom->radius ? atom->radius[i] : half_l0);
+    body_.push_back(atom->molecule ? static_cast<std::int64_t>(atom->molecule[i]) : 0);
     double f[3] = {0.0, 0.0, 0.0};
     for (const FixMPSSolid *s : solids)
       if (mask[i] & s->groupbit)
@@ -92,6 +95,9 @@ void DumpMPSH5::write()
   snap.id = id_.data();
   snap.with_force = !solids.empty();   // the same fixes on every rank
   snap.force = force_.data();
+  snap.with_bodies = true;
+  snap.radius = radius_.data();
+  snap.body = body_.data();
 
   const double time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
   try {

@@ -40,6 +40,8 @@ class DumpMPSH5 : public Dump {
   std::vector<int> type_, surface_;
   std::vector<std::int64_t> id_;
   std::vector<double> force_;   // hydrodynamic force of solid atoms (fix mps/solid)
+  std::vector<double> radius_;
+  std::vector<std::int64_t> body_;   // molecule ID, 0 without them
 };
 
 }  // namespace LAMMPS_NS

@@ -196,6 +196,10 @@ void H5Writer::write(std::int64_t step, double time, const Snapshot &local)
     dataset("surface", H5T_STD_I32LE, H5T_NATIVE_INT, 1, local.surface);
     dataset("id", H5T_STD_I64LE, H5T_NATIVE_INT64, 1, local.id);
     if (local.with_force) dataset("hydro_force", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3, local.force);
+    if (local.with_bodies) {
+      dataset("radius", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 1, local.radius);
+      dataset("body", H5T_STD_I64LE, H5T_NATIVE_INT64, 1, local.body);
+    }
     // one vertex cell per particle: the XDMF3 readers draw nothing for a
     // Polyvertex topology without connectivity
     std::vector<std::int64_t> vertices(static_cast<size_t>(n));
@@ -212,7 +216,7 @@ void H5Writer::write(std::int64_t step, double time, const Snapshot &local)
   file.abandon();   // closed above
 
   // the index lists every snapshot; rank 0 writes it, everyone learns the outcome
-  entries_.push_back({step, time, total, local.with_force});
+  entries_.push_back({step, time, total, local.with_force, local.with_bodies});
   int ok = 1;
   if (rank_ == 0) {
     try {
@@ -267,6 +271,15 @@ void H5Writer::write_xdmf() const
     const struct { const char *name, *number; int precision; } scalars[] = {
         {"pressure", "Float", 8}, {"density", "Float", 8}, {"type", "Int", 4},
         {"surface", "Int", 4}, {"id", "Int", 8}};
+    const struct { const char *name, *number; int precision; } bodies[] = {
+        {"radius", "Float", 8}, {"body", "Int", 8}};
+    for (const auto &s : bodies)
+      if (e.with_bodies)
+        std::fprintf(fp,
+                     "    <Attribute Name=\"%s\" AttributeType=\"Scalar\" Center=\"Node\">\n"
+                     "     <DataItem Dimensions=\"%lld\" NumberType=\"%s\" Precision=\"%d\" Format=\"HDF\">%s/%s</DataItem>\n"
+                     "    </Attribute>\n",
+                     s.name, N, s.number, s.precision, path.c_str(), s.name);
     for (const auto &s : scalars)
       std::fprintf(fp,
                    "    <Attribute Name=\"%s\" AttributeType=\"Scalar\" Center=\"Node\">\n"

@@ -26,6 +26,12 @@ struct Snapshot {
   // for the others; written when with_force, which must be the same on every rank
   bool with_force = false;
   const double *force = nullptr;
+  // each particle's radius (ParaView's Point Gaussian scales by it) and its
+  // body (molecule ID, 0 for none); written when with_bodies, the same on
+  // every rank
+  bool with_bodies = false;
+  const double *radius = nullptr;
+  const std::int64_t *body = nullptr;
 };
 
 // Writes /step_<N> groups into one HDF5 file and rewrites the companion
@@ -52,6 +58,7 @@ class H5Writer {
     double time;
     long long count;
     bool with_force;
+    bool with_bodies;
   };
   void write_xdmf() const;
 

@@ -21,6 +21,10 @@ and written to restart files).
                              window, before the second batch) continues
                              exactly (LIGGGHTS: up to the second batch,
                              which its insertion draws anew)
+  check.py errors HOST       bad input while the host pours (grains under 2 l0,
+                             of another density, inside a wall, two fixes on
+                             them) stops with a message naming it; an error
+                             with -screen none prints its line once
   check.py lost HOST         grains thrown up out of the box: an error that
                              names them under thermo_modify lost error, the
                              run goes on without them under lost warn
@@ -59,23 +63,23 @@ PARITY_TIMES = dict(t_batch=0.1, t_settle=0.0)
 LOST = {"lammps": dict(inserter="deposit"), "liggghts": {}}
 
 
-def run(host, work, variables, infile="in.pour", np=1, name="run", check=True):
+def run(host, work, variables, infile="in.pour", np=1, name="run", check=True, screen=None):
     files = [f for f in os.listdir(SOURCE) if f.startswith("in.")]
     values = dict(QUICK, potentials=os.path.join(R.ROOT, "potentials"), **HOST_VARS[host])
     values.update(variables)
     folder = os.path.join(work, name)
     if not check:   # a run that must fail: its log
-        return run_failing(host, files, folder, values, infile, np)
+        return run_failing(host, files, folder, values, infile, np, screen)
     return R.run_in_folder(host, SOURCE, files, folder, values, infile, np=np)
 
 
-def run_failing(host, files, folder, values, infile, np):
+def run_failing(host, files, folder, values, infile, np, screen=None):
     import subprocess
     os.makedirs(folder, exist_ok=True)
     for f in files:
         shutil.copy(os.path.join(SOURCE, f), folder)
     cmd = R.mpirun_prefix(np) + [R.launcher(host), "-in", infile, "-log", "log.run",
-                                 "-screen", R.screen_target(host)]
+                                 "-screen", screen or R.screen_target(host)]
     for key, value in values.items():
         cmd += ["-var", key, str(value)]
     proc = subprocess.run(cmd, cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
@@ -100,6 +104,8 @@ def grains(folder):
 
 def momentum(host, work, np=1):
     folder = run(host, work, {}, np=np)
+    with open(os.path.join(folder, "log.run")) as f:
+        announced = "group grains is empty; bodies join as the host inserts them" in f.read()
     rows = series(folder)
     expected = QUICK["batches"] * QUICK["per_batch"]
     jscale = max(abs(r[c]) for r in rows for c in range(5, 11))
@@ -112,8 +118,8 @@ def momentum(host, work, np=1):
     print(f"{host} on {np} rank(s): {int(rows[-1][1])} grains at the end (expected {expected}), "
           f"{inside} inside the tank; {coupled} of {len(rows)} samples with an exchange; "
           f"largest impulse {jscale:.3e}, largest |J_water + J_grains| {exchange:.3e} "
-          "(limit 1e-12 of the largest)")
-    return (int(rows[-1][1]) == expected and inside == expected and jscale > 0.0
+          f"(limit 1e-12 of the largest); empty group announced: {announced}")
+    return (announced and int(rows[-1][1]) == expected and inside == expected and jscale > 0.0
             and exchange <= 1e-12 * jscale)
 
 
@@ -203,7 +209,47 @@ def lost(host, work):
     return ok and rc2 == 0 and bool(warned)
 
 
-TESTS = {"momentum": momentum, "parity": parity, "restart": restart, "lost": lost}
+# bad input while the host pours: (name, variables, the message's words)
+ERRORS = [
+    ("grains under 2 l0", dict(d=0.008), "less than 2 l0 = 0.01"),
+    ("grains of another density", dict(ins_rho=1000), "not rho 4/3 pi r^3"),
+    ("two fixes on the grains", dict(solid_more="fix ball2 grains mps/solid water model 3 rho 2650"),
+     "fix ball already couples group 'grains'"),
+]
+# LAMMPS's fix deposit without its distance check, into the wall particles
+# (and the DEM wall planes, which push the grain out within a few steps: an
+# MPS step every DEM step sees it first)
+WALL = ("grains inserted into a wall", dict(inserter="deposit", ins_near=0, ins_x0=0.0, ins_x1=0.004,
+                                            ins_lo=0.045, ins_hi=0.052, every=1, dt_mps=7e-5),
+        "wall or dummy particles lie inside the spheres inserted by step")
+
+
+def errors(host, work):
+    cases = ERRORS + ([WALL] if host == "lammps" else [])
+    ok = True
+    for name, bad, words in cases:
+        rc, log = run(host, work, dict(bad, batches=1, t_settle=0.0), name=name.replace(" ", "_"),
+                      check=False)
+        err = R.first_error(log) or "(no ERROR line)"
+        good = rc != 0 and words in err
+        print(f"{'ok  ' if good else 'FAIL'} {name} [{host}] exit {rc}: {err[:220]}")
+        ok &= good
+    # an error in a fix constructor with -screen none prints its ERROR line
+    # once and nothing after it (LIGGGHTS's special message read freed memory)
+    clean = 0
+    for k in range(5):
+        rc, log = run(host, work, dict(ERRORS[2][1], batches=1), name=f"screen{k}", check=False,
+                      screen="none")
+        tail = log[log.find("ERROR"):].strip().splitlines() if "ERROR" in log else []
+        tail = [l for l in tail if not l.startswith("Last command:")]   # LAMMPS's echo
+        clean += int(rc != 0 and len(tail) == 1)
+    print(f"{'ok  ' if clean == 5 else 'FAIL'} {clean} of 5 runs with -screen none end with their "
+          "one ERROR line")
+    return ok and clean == 5
+
+
+TESTS = {"momentum": momentum, "parity": parity, "restart": restart, "lost": lost,
+         "errors": errors}
 
 
 def options(args):
