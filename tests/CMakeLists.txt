@@ -192,4 +192,7 @@ foreach(host lammps liggghts)
            COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/pour/check.py momentum ${host} 2)
   list(APPEND MPSDEM_POUR_TESTS pour_momentum_np2_${host})
 endforeach()
+# fix evaporate (LAMMPS; LIGGGHTS has none) deleting grains in the water
+add_test(NAME pour_leave_lammps COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/pour/check.py leave lammps)
+list(APPEND MPSDEM_POUR_TESTS pour_leave_lammps)
 set_tests_properties(${MPSDEM_POUR_TESTS} PROPERTIES ENVIRONMENT "${MPSDEM_ENV}" TIMEOUT 600)

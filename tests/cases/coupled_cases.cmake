@@ -44,6 +44,14 @@ foreach(model 2 3)
                    --set model=${model} --tag ctest-m${model})
   list(APPEND MPSDEM_COUPLED_TESTS regression_sphere_settling_quick_model${model})
 endforeach()
+# grains poured into still water during the run, against the same pour dry
+# on the host's own executable (LIGGGHTS insert/pack, LAMMPS fix pour)
+foreach(host lammps liggghts)
+  add_test(NAME regression_pour_quick_${host}
+           COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/validate pour --quick --host ${host}
+                   --tag ctest-${host})
+  list(APPEND MPSDEM_COUPLED_TESTS regression_pour_quick_${host})
+endforeach()
 set_tests_properties(${MPSDEM_COUPLED_TESTS} PROPERTIES ENVIRONMENT "${MPSDEM_COUPLED_ENV}" TIMEOUT 300)
 # two ranks of a 3D run: CTest runs nothing beside it
 set_tests_properties(regression_block_dump_3d_quick_np2 PROPERTIES PROCESSORS 2 TIMEOUT 600)

@@ -25,6 +25,8 @@ and written to restart files).
                              of another density, inside a wall, two fixes on
                              them) stops with a message naming it; an error
                              with -screen none prints its line once
+  check.py leave lammps      grains that fix evaporate deletes in the water
+                             leave the coupling quietly
   check.py lost HOST         grains thrown up out of the box: an error that
                              names them under thermo_modify lost error, the
                              run goes on without them under lost warn
@@ -248,8 +250,28 @@ def errors(host, work):
     return ok and clean == 5
 
 
+def leave(host, work):
+    # LAMMPS's fix evaporate deletes one grain in the water every 100 steps:
+    # they leave the coupling without a message, under thermo_modify lost error
+    more = "fix gone grains evaporate 100 1 water 4242"
+    folder = run(host, work, dict(solid_more=more), name="evaporate")
+    with open(os.path.join(folder, "log.run")) as f:
+        log = f.read()
+    rows = series(folder)
+    left = sum(int(l.split(", ")[-1].split()[0]) for l in log.splitlines()
+               if l.startswith("fix mps/solid: step") and l.rstrip().endswith("left"))
+    expected = QUICK["batches"] * QUICK["per_batch"]
+    jscale = max(abs(r[c]) for r in rows for c in range(5, 11))
+    exchange = max(abs(r[5 + c] + r[8 + c]) for r in rows for c in range(3))
+    print(f"{host}: fix evaporate removed grains: {int(rows[-1][1])} of {expected} left at the end, "
+          f"{left} counted leaving by fix mps/solid, no ERROR or WARNING about them: "
+          f"{'left the box' not in log}; |J_water + J_grains| {exchange:.3e} of {jscale:.3e}")
+    return (int(rows[-1][1]) < expected and left == expected - int(rows[-1][1])
+            and "left the box" not in log and exchange <= 1e-12 * jscale)
+
+
 TESTS = {"momentum": momentum, "parity": parity, "restart": restart, "lost": lost,
-         "errors": errors}
+         "errors": errors, "leave": leave}
 
 
 def options(args):
