@@ -59,8 +59,8 @@ PARITY = {"lammps": dict(inserter="deposit", procs="2 1 1"),
 # the parity runs: the batches 0.1 s apart, no settling (140 MPS steps).
 # Over longer runs the difference the solver's tolerance leaves grows about
 # tenfold every 12 MPS steps once the grains are in the water (measured on
-# LAMMPS: 1e-11 l0 after 100 MPS steps, 0.3 l0 after 350), as in any
-# free-surface flow with contacts
+# LAMMPS at rtol 1e-10: 1e-11 l0 after 100 MPS steps, 0.3 l0 after 350), as
+# in any free-surface flow with contacts; the runs solve to rtol 1e-12
 PARITY_TIMES = dict(t_batch=0.1, t_settle=0.0)
 LOST = {"lammps": dict(inserter="deposit"), "liggghts": {}}
 
@@ -126,7 +126,7 @@ def momentum(host, work, np=1):
 
 
 def parity(host, work):
-    common = dict(PARITY[host], extra="rtol 1e-10", **PARITY_TIMES)
+    common = dict(PARITY[host], extra="rtol 1e-12", **PARITY_TIMES)
     one = grains(run(host, work, dict(common, procs="* * 1"), np=1, name="np1"))
     two = grains(run(host, work, common, np=2, name="np2"))
     steps = sorted(set(one) & set(two))
