@@ -10,8 +10,9 @@ style) with the same insertion: the reference.
 Metrics, from the last snapshot of grains.dump (wet) and of the dry run's:
   n_grains, n_grains_dry       grains at the end
   n_inserted, n_inserted_dry   grains the host reports inserted (LIGGGHTS;
-                               insert/pack fills its region up to per_batch,
-                               so a grain still in it makes a batch short)
+                               insert/pack shares each batch between the
+                               ranks' parts of its region, and on 2 ranks
+                               a batch came out one short)
   n_in_tank                    grains inside the tank at the end (wet)
   bed_height, bed_height_dry   twice the mean height of the grains' centres
                                (a layer of uniform density from the floor to
@@ -122,8 +123,8 @@ def accept(m, quick):
     need = ("n_grains", "n_grains_dry", "bed_height_rel_diff", "exchange_max_rel")
     if any(m.get(k) is None for k in need):
         return False
-    # insert/pack fills its region up to per_batch grains: a grain of the
-    # last batch still in it makes the next batch one short
+    # insert/pack fills its region up to per_batch grains, shared between
+    # the ranks' parts of it: a batch may come out short
     n = m["grains_expected"]
     wet = m["n_inserted"] if m["n_inserted"] is not None else n
     dry = m["n_inserted_dry"] if m["n_inserted_dry"] is not None else n
