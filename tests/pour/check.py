@@ -237,17 +237,23 @@ def errors(host, work):
         print(f"{'ok  ' if good else 'FAIL'} {name} [{host}] exit {rc}: {err[:220]}")
         ok &= good
     # an error in a fix constructor with -screen none prints its ERROR line
-    # once and nothing after it (LIGGGHTS's special message read freed memory)
+    # once and nothing after it.  LIGGGHTS's own error functions add a
+    # message one time in five, from a freed string, drawn with srand(time):
+    # 15 runs a second apart all clean leave a 3.5 % chance that they still
+    # would (LAMMPS has no such message: 2 runs for the log's shape)
+    import time
+    runs = 15 if host == "liggghts" else 2
     clean = 0
-    for k in range(5):
+    for k in range(runs):
         rc, log = run(host, work, dict(ERRORS[2][1], batches=1), name=f"screen{k}", check=False,
                       screen="none")
         tail = log[log.find("ERROR"):].strip().splitlines() if "ERROR" in log else []
         tail = [l for l in tail if not l.startswith("Last command:")]   # LAMMPS's echo
         clean += int(rc != 0 and len(tail) == 1)
-    print(f"{'ok  ' if clean == 5 else 'FAIL'} {clean} of 5 runs with -screen none end with their "
-          "one ERROR line")
-    return ok and clean == 5
+        time.sleep(1.0)
+    print(f"{'ok  ' if clean == runs else 'FAIL'} {clean} of {runs} runs with -screen none end "
+          "with their one ERROR line")
+    return ok and clean == runs
 
 
 def leave(host, work):
