@@ -77,8 +77,10 @@ const double *restart_values(double **extra, int i, int nth, int &count)
 
 int find_fix(LAMMPS_NS::Modify *modify, const char *id)
 {
+  // a fix being replaced (defined again with its ID) is already deleted
+  // while its successor is constructed: its slot is null then
   for (int i = 0; i < modify->nfix; ++i)
-    if (std::strcmp(modify->fix[i]->id, id) == 0) return i;
+    if (modify->fix[i] && std::strcmp(modify->fix[i]->id, id) == 0) return i;
   return -1;
 }
 

@@ -105,10 +105,12 @@ FixMPSSolid::FixMPSSolid(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg
     for (int k = 0; k < START_COLUMNS; ++k) start_[i][k] = 0.0;
   }
   // one set of hydrodynamic forces per atom: a second fix on the same group
-  // would add its forces to the first one's
+  // would add its forces to the first one's (a fix of the same ID is the
+  // one this replaces)
   for (int k = 0; k < modify->nfix; ++k) {
     Fix *f = modify->fix[k];
-    if (f != this && std::strcmp(f->style, "mps/solid") == 0 && f->igroup == igroup)
+    if (f && f != this && std::strcmp(f->style, "mps/solid") == 0 && f->igroup == igroup &&
+        std::strcmp(f->id, id) != 0)
       mpsdem::fail_all(error, FLERR, format(
           "fix mps/solid: fix %s already couples group '%s'; the forces of both fixes would act "
           "on its atoms: give each solid group one fix mps/solid (unfix the other first)",

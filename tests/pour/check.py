@@ -236,6 +236,14 @@ def errors(host, work):
         good = rc != 0 and words in err
         print(f"{'ok  ' if good else 'FAIL'} {name} [{host}] exit {rc}: {err[:220]}")
         ok &= good
+    # the fix defined again with its own ID replaces it: no error (the host
+    # deletes the old fix before it constructs the new one)
+    again = dict(solid_more="fix ball grains mps/solid water model 3 rho 2650", batches=1,
+                 t_settle=0.0)
+    rc, log = run(host, work, again, name="again", check=False)
+    good = rc == 0 and "ERROR" not in log
+    print(f"{'ok  ' if good else 'FAIL'} the fix defined again with its ID [{host}] runs: exit {rc}")
+    ok &= good
     # an error in a fix constructor with -screen none prints its ERROR line
     # once and nothing after it.  LIGGGHTS's own error functions add a
     # message one time in five, from a freed string, drawn with srand(time):
