@@ -12,6 +12,9 @@ const char *const kSyntax = "dump ID group-ID mps/h5 N file.h5 [fix fix-ID]";
 
 DumpMPSH5::DumpMPSH5(LAMMPS *lmp, int narg, char **arg) : Dump(lmp, narg, arg)
 {
+  // the base class's text buffer stays empty (write() is this style's own);
+  // its size per atom is read by Dump::memory_usage, so give it one
+  size_one = 0;
   if (narg < 5) error->all(FLERR, mpsdem::format("dump mps/h5 needs: %s", kSyntax).c_str());
   for (int iarg = 5; iarg < narg; iarg += 2) {
     if (std::strcmp(arg[iarg], "fix") == 0 && iarg + 1 < narg) {
