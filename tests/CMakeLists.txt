@@ -224,3 +224,21 @@ endforeach()
 add_test(NAME floating_bad COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/floating/check.py bad)
 list(APPEND MPSDEM_FLOAT_TESTS floating_bad)
 set_tests_properties(${MPSDEM_FLOAT_TESTS} PROPERTIES ENVIRONMENT "${MPSDEM_ENV}" TIMEOUT 900)
+
+# grains that the host pours into the water during the run (fix mps/solid
+# model 3, examples/pour at a quick size): LIGGGHTS insert/pack, LAMMPS fix
+# pour and fix deposit; 1 and 2 ranks
+foreach(host lammps liggghts)
+  foreach(test momentum parity restart errors lost)
+    add_test(NAME pour_${test}_${host}
+             COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/pour/check.py ${test} ${host})
+    list(APPEND MPSDEM_POUR_TESTS pour_${test}_${host})
+  endforeach()
+  add_test(NAME pour_momentum_np2_${host}
+           COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/pour/check.py momentum ${host} 2)
+  list(APPEND MPSDEM_POUR_TESTS pour_momentum_np2_${host})
+endforeach()
+# fix evaporate (LAMMPS; LIGGGHTS has none) deleting grains in the water
+add_test(NAME pour_leave_lammps COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/pour/check.py leave lammps)
+list(APPEND MPSDEM_POUR_TESTS pour_leave_lammps)
+set_tests_properties(${MPSDEM_POUR_TESTS} PROPERTIES ENVIRONMENT "${MPSDEM_ENV}" TIMEOUT 600)
