@@ -234,6 +234,9 @@ void FixMPSSolid::reindex(const char *when)
   const mps::BodyIndex before = bodies_;
   index_bodies();
   size_array_rows = bodies_.count();
+  // Model 3's contact sums are by body row: the rows have moved
+  held_contact_.clear();
+  held_steps_ = 0;
   std::vector<int> joined;
   for (int b = 0; b < bodies_.count(); ++b)
     if (before.row(bodies_.key(b)) < 0) joined.push_back(b);
