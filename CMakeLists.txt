@@ -33,6 +33,8 @@ add_library(mpsdem_numerics STATIC
   src/mps/operators.cpp
   src/mps/pressure_solver.cpp
   src/mps/projection.cpp
+  src/mps/projection_boundaries.cpp
+  src/mps/projection_solids.cpp
   src/mps/surface_pressure.cpp
   src/mps/viscous_solve.cpp
   src/mps/schemes.cpp

@@ -27,6 +27,7 @@ inline bool has_pressure(int kind)
 // Whether particle i obeys continuity in the PPE (gets a source): fluid and,
 // in the two-fluid PPE of SCHEMES.md 6.3 (eq. 3.2.13), solid particles.
 inline bool obeys_continuity(int kind) { return kind == KIND_FLUID || kind == KIND_SOLID; }
+inline bool wall_or_dummy(int kind) { return kind == KIND_WALL || kind == KIND_DUMMY; }
 
 class Operators {
  public:

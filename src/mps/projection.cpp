@@ -5,7 +5,6 @@
 #include <cstdio>
 
 #include "mps/error.h"
-#include "mps/surface_pressure.h"
 
 namespace mps {
 
@@ -146,44 +145,6 @@ void Projection::explicit_stage(ParticleView &p, Exchange &exchange, double dt, 
   clock.lap(PhaseTimes::EXPLICIT);
 }
 
-static bool wall_or_dummy(int kind) { return kind == KIND_WALL || kind == KIND_DUMMY; }
-
-// The distance of each wall and dummy particle to the wall line, which lies
-// l0/2 beyond the wall's surface row (doc/theory.md, "where the wall is"):
-// a particle with fewer than 2 dim wall or dummy neighbours within 1.1 l0
-// lies on the surface, at depth l0/2; any other one is l0/2 deeper than its
-// nearest surface neighbour.  Particles with no surface neighbour within re
-// get -1 and keep their own velocity.
-void Projection::measure_wall_depths(ParticleView &p, Exchange &exchange)
-{
-  const double l0 = cfg_.l0;
-  auto is_wall = [&](int j) { return wall_or_dummy(p.kind[j]); };
-  wall_exposed_.assign(p.nall, 0.0);
-  wall_depth_.assign(p.nall, -1.0);
-  for (int i = 0; i < p.nlocal; ++i) {
-    if (!is_wall(i)) continue;
-    int close = 0;
-    for (int k = list_.start[i]; k < list_.start[i + 1]; ++k)
-      close += is_wall(list_.index[k]) && list_.dist[k] < 1.1 * l0;
-    wall_exposed_[i] = close < 2 * cfg_.dimension ? 1.0 : 0.0;
-  }
-  exchange.forward({wall_exposed_.data()}, {});
-  for (int i = 0; i < p.nlocal; ++i) {
-    if (!is_wall(i)) continue;
-    if (wall_exposed_[i] != 0.0) {
-      wall_depth_[i] = 0.5 * l0;
-      continue;
-    }
-    for (int k = list_.start[i]; k < list_.start[i + 1]; ++k) {
-      const int j = list_.index[k];
-      if (!is_wall(j) || wall_exposed_[j] == 0.0) continue;
-      const double d = list_.dist[k] + 0.5 * l0;
-      if (wall_depth_[i] < 0.0 || d < wall_depth_[i]) wall_depth_[i] = d;
-    }
-  }
-  exchange.forward({wall_depth_.data()}, {});
-}
-
 // nu <lap u>_i of eq. 1.4 with no-slip walls: with wall_mirror the wall
 // and dummy velocities are extrapolated through the wall line, so a pair
 // term (u_j^mirror - u_i) is beta (u_j - u_i), beta = 1 + d_j / d_i, where
@@ -214,20 +175,6 @@ void Projection::viscous_laplacian(const ParticleView &p, int i, double out[3],
     }
   }
   for (int d = 0; d < 3; ++d) out[d] = f * s[d];
-}
-
-// d_i of viscous_laplacian: the distance of fluid particle i to the wall
-// line, at least l0/4 (only with wall_mirror)
-double Projection::wall_distance(int i) const
-{
-  double d_i = -1.0;
-  for (int k = list_.start[i]; k < list_.start[i + 1] && cfg_.wall_mirror; ++k) {
-    const int j = list_.index[k];
-    if (wall_depth_[j] < 0.0) continue;
-    const double d = list_.dist[k] - wall_depth_[j];
-    if (d_i < 0.0 || d < d_i) d_i = d;
-  }
-  return std::max(d_i, 0.25 * cfg_.l0);
 }
 
 // Backward Euler of the viscous term (ViscousSolve, doc/theory.md eqs.
@@ -694,117 +641,6 @@ void Projection::smooth_velocity(ParticleView &p, Exchange &exchange, double dt)
   forward_shift(p, exchange);
 }
 
-// Solid particles enter the PPE where the two-fluid step predicts them
-// (doc/coupling.md): the host's shift and velocity for each local one, the
-// same for the ghosts by forward communication.  Returns whether any local
-// particle is solid.  Their host positions and velocities are kept for
-// restore_solids().
-bool Projection::place_solids(ParticleView &p, Exchange &exchange)
-{
-  const int nall = p.nall, nlocal = p.nlocal;
-  bool any = false;
-  for (int i = 0; i < nall && !any; ++i) any = p.kind[i] == KIND_SOLID;
-  solid_.pressure.assign(3 * nlocal, 0.0);
-  solid_.viscous.assign(3 * nlocal, 0.0);
-  solid_.stabiliser.assign(3 * nlocal, 0.0);
-  int mine = any, everywhere = 0;
-  MPI_Allreduce(&mine, &everywhere, 1, MPI_INT, MPI_MAX, world_);
-  if (!everywhere) return false;   // every rank skips the exchanges below alike
-  solid_x_.assign(3 * nall, 0.0);
-  solid_v_.assign(3 * nall, 0.0);
-  solid_shift_.assign(3 * nall, 0.0);
-  solid_shift_rows_.resize(nall);
-  for (int i = 0; i < nall; ++i) {
-    solid_shift_rows_[i] = &solid_shift_[3 * i];
-    if (p.kind[i] != KIND_SOLID) continue;
-    for (int c = 0; c < 3; ++c) {
-      solid_x_[3 * i + c] = p.x[i][c];
-      solid_v_[3 * i + c] = p.v[i][c];
-    }
-  }
-  for (int i = 0; i < nlocal; ++i) {
-    if (p.kind[i] != KIND_SOLID) continue;
-    for (int c = 0; c < cfg_.dimension; ++c) {
-      if (p.solid_shift) solid_shift_[3 * i + c] = p.solid_shift[3 * i + c];
-      if (p.solid_velocity) p.v[i][c] = p.solid_velocity[3 * i + c];
-    }
-  }
-  exchange.forward({}, {solid_shift_rows_.data(), p.v});
-  for (int i = 0; i < nall; ++i)
-    if (p.kind[i] == KIND_SOLID)
-      for (int c = 0; c < cfg_.dimension; ++c) p.x[i][c] += solid_shift_[3 * i + c];
-  return true;
-}
-
-void Projection::restore_solids(ParticleView &p)
-{
-  if (solid_x_.size() != 3 * static_cast<size_t>(p.nall)) return;   // none placed
-  for (int i = 0; i < p.nall; ++i)
-    if (p.kind[i] == KIND_SOLID)
-      for (int c = 0; c < 3; ++c) {
-        p.x[i][c] = solid_x_[3 * i + c];
-        p.v[i][c] = solid_v_[3 * i + c];
-      }
-  solid_x_.clear();
-}
-
-// Viscous force on solid particles from their neighbours' velocities at the
-// PPE (eq. 1.4 on u), with the fluid's dynamic viscosity rho nu, so that a
-// fluid-solid pair exchanges equal and opposite viscous forces
-void Projection::solid_viscosity(ParticleView &p, Exchange &exchange)
-{
-  if (cfg_.nu <= 0.0) return;
-  exchange.forward({}, {p.v});
-  const double mu = cfg_.rho * cfg_.nu;
-  for (int i = 0; i < p.nlocal; ++i) {
-    if (p.kind[i] != KIND_SOLID) continue;
-    double lap[3];
-    ops_.laplacian(list_, p.v, i, lap);
-    for (int c = 0; c < cfg_.dimension; ++c) solid_.viscous[3 * i + c] = mu / rho_of(p, i) * lap[c];
-  }
-}
-
-// Each local dummy takes its nearest wall particle within re (SCHEMES.md 0,
-// 1.8: pressure extrapolated to the dummies); ghosts learn the link.
-void Projection::link_dummies(const ParticleView &p, Exchange &exchange)
-{
-  dummy_column_.assign(p.nall, -2.0);
-  dummy_offset_.assign(p.nall, 0.0);
-  dummy_wall_.assign(p.nlocal, -1);
-  const double *g = cfg_.gravity;
-  for (int d = 0; d < p.nlocal; ++d) {
-    if (p.kind[d] != KIND_DUMMY) continue;
-    int best = -1;
-    double best_dist = 0.0, best_dx[3] = {0.0, 0.0, 0.0};
-    for (int k = list_.start[d]; k < list_.start[d + 1]; ++k) {
-      const int j = list_.index[k];
-      if (p.kind[j] != KIND_WALL) continue;
-      if (best < 0 || list_.dist[k] < best_dist) {
-        best = j;
-        best_dist = list_.dist[k];
-        for (int c = 0; c < 3; ++c) best_dx[c] = list_.dx[3 * k + c];
-      }
-    }
-    if (best < 0) continue;
-    dummy_wall_[d] = best;
-    dummy_column_[d] = column_[best];   // -1 for a P = 0 wall
-    // x_d - x_w = -dx(d -> w); hydrostatic: P_d - P_w = rho g.(x_d - x_w)
-    double offset = 0.0;
-    for (int c = 0; c < cfg_.dimension; ++c) offset -= cfg_.rho * g[c] * best_dx[c];
-    dummy_offset_[d] = offset;
-  }
-  exchange.forward({dummy_column_.data(), dummy_offset_.data()}, {});
-}
-
-// dummy pressures from their walls after the solve; ghosts follow
-void Projection::dummy_pressures(ParticleView &p, Exchange &exchange)
-{
-  for (int d = 0; d < p.nlocal; ++d)
-    if (p.kind[d] == KIND_DUMMY)
-      p.pressure[d] = dummy_wall_[d] >= 0 ? p.pressure[dummy_wall_[d]] + dummy_offset_[d] : 0.0;
-  exchange.forward({p.pressure}, {});
-}
-
 // ECS needs the PND and its rate at time level k (SCHEMES.md 2.4): measured
 // at the end of this step, they are level k of the next one.
 void Projection::measure_state(ParticleView &p)
@@ -815,23 +651,6 @@ void Projection::measure_state(ParticleView &p)
     p.pnd_k[i] = ops_.number_density(list_, i);
     p.rate_k[i] = pnd_rate(list_, kernel_, p.v, i, cfg_.dimension);
   }
-}
-
-// Dirichlet values of the surface rows (eq. S.1) from the pressures of the
-// last solve, on local and ghost particles; empty when P = 0 at the centres
-void Projection::surface_pressures(ParticleView &p, Exchange &exchange)
-{
-  surface_value_.clear();
-  if (!cfg_.surface_extrapolated || !cfg_.free_surface) return;
-  exchange.forward({p.pressure}, {});   // ghosts: the last solve's pressures
-  surface_value_.assign(p.nall, 0.0);
-  for (int i = 0; i < p.nlocal; ++i) {
-    if (row_of_[i] < 0 || p.surface[i] == 0.0) continue;
-    if (cfg_.scheme.spp && p.kind[i] == KIND_FLUID) continue;   // a row: its SPP is the surface
-    surface_value_[i] = extrapolated_surface_pressure(list_, i, p.pressure, column_.data(),
-                                                      0.5 * cfg_.l0);
-  }
-  exchange.forward({surface_value_.data()}, {});
 }
 
 // The gauge of a pure-Neumann PPE: shifts the solution so that the mean
