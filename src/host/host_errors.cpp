@@ -37,6 +37,28 @@ namespace {
   MPI_Finalize();
   exit(1);
 }
+
+// the lines of fix_error and compute_error on the first rank ("Illegal ...
+// command" for a message of two characters or less), then the shutdown
+[[noreturn]] void style_error_of(MPI_Comm world, FILE *screen, FILE *&logfile, Output *&output,
+                                 Universe *universe, const char *kind, const char *lower,
+                                 const char *style, const char *id, const char *file, int line,
+                                 const char *str)
+{
+  MPI_Barrier(world);
+  int me = 0;
+  MPI_Comm_rank(world, &me);
+  if (me == 0) {
+    for (FILE *out : {screen, logfile}) {
+      if (!out) continue;
+      if (std::strlen(str) > 2)
+        fprintf(out, "ERROR: %s %s (id %s): %s (%s:%d)\n", kind, style, id, str, file, line);
+      else
+        fprintf(out, "ERROR: Illegal %s %s (id %s) command (%s:%d)\n", lower, style, id, file, line);
+    }
+  }
+  shut_down(output, screen, logfile, universe);
+}
 }  // namespace
 
 void Error::universe_all(const char *file, int line, const char *str)
@@ -96,38 +118,14 @@ void Error::fix_error(const char *file, int line, Fix *fix, const char *str)
 
 void Error::fix_error(const char *file, int line, Fix *fix, const char *style, const char *str)
 {
-  MPI_Barrier(world);
-  int me = 0;
-  MPI_Comm_rank(world, &me);
-  if (me == 0) {
-    for (FILE *out : {screen, logfile}) {
-      if (!out) continue;
-      if (std::strlen(str) > 2)
-        fprintf(out, "ERROR: Fix %s (id %s): %s (%s:%d)\n", style, fix->id, str, file, line);
-      else
-        fprintf(out, "ERROR: Illegal fix %s (id %s) command (%s:%d)\n", style, fix->id, file, line);
-    }
-  }
-  shut_down(output, screen, logfile, universe);
+  style_error_of(world, screen, logfile, output, universe, "Fix", "fix", style, fix->id, file, line,
+                 str);
 }
 
 void Error::compute_error(const char *file, int line, Compute *compute, const char *str)
 {
-  MPI_Barrier(world);
-  int me = 0;
-  MPI_Comm_rank(world, &me);
-  if (me == 0) {
-    for (FILE *out : {screen, logfile}) {
-      if (!out) continue;
-      if (std::strlen(str) > 2)
-        fprintf(out, "ERROR: Compute %s (id %s): %s (%s:%d)\n", compute->style, compute->id, str,
-                file, line);
-      else
-        fprintf(out, "ERROR: Illegal compute %s (id %s) command (%s:%d)\n", compute->style,
-                compute->id, file, line);
-    }
-  }
-  shut_down(output, screen, logfile, universe);
+  style_error_of(world, screen, logfile, output, universe, "Compute", "compute", compute->style,
+                 compute->id, file, line, str);
 }
 
 #endif
