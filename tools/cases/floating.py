@@ -52,25 +52,29 @@ def variables(quick):
             "default_kernel": "wendland"}
 
 
-def check(variables_):
-    """Bad settings, before anything runs: an error message, or None."""
+def check(variables_, round_shape="disc", resting=True):
+    """Bad settings, before anything runs: an error message, or None.
+    round_shape: the name of the round body (disc in 2D, sphere in 3D);
+    resting: whether a density ratio above 1 (a body on the floor) is a case."""
     try:
         ratio = float(variables_.get("density_ratio", 0.5))
     except ValueError:
-        return "density_ratio must be a number between 0 and 1, e.g. --set density_ratio=0.5"
-    if ratio <= 0.0:
-        return (f"density_ratio {ratio:g}: give the body's density over the water's, a positive "
-                "number (below 1 it floats, above 1 it rests on the floor), e.g. --set density_ratio=0.5")
+        return "density_ratio must be a number, e.g. --set density_ratio=0.5"
+    if ratio <= 0.0 or (ratio >= 1.0 and not resting):
+        wanted = ("a positive number (below 1 it floats, above 1 it rests on the floor)" if resting
+                  else "a number between 0 and 1 (a floating body)")
+        return (f"density_ratio {ratio:g}: give the body's density over the water's, {wanted}, "
+                "e.g. --set density_ratio=0.5")
     model = int(float(variables_.get("model", 1)))
     if model not in (1, 2, 3, 4):
         return f"model {model}: the DEM-MPS models are 1, 2, 3 and 4"
     if ratio > 1.0 and model not in (3, 4):
         return "a body heavier than water rests on a host contact: use model 3 or 4"
-    shape = variables_.get("shape", "disc")
-    if shape not in ("disc", "box"):
-        return f"shape '{shape}': give --set shape=disc or --set shape=box"
+    shape = variables_.get("shape", round_shape)
+    if shape not in (round_shape, "box"):
+        return f"shape '{shape}': give --set shape={round_shape} or --set shape=box"
     if shape == "box" and model in SPHERES:
-        return "models 2 and 3 couple host spheres: a box needs model 1 or 4 (--set shape=disc)"
+        return f"models 2 and 3 couple host spheres: a box needs model 1 or 4 (--set shape={round_shape})"
     return None
 
 

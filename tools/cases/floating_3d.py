@@ -14,6 +14,7 @@ import math
 import os
 
 import mpsdem_run as R
+import floating
 from floating import archimedes_draft
 
 D, DEPTH = 0.04, 0.06
@@ -27,22 +28,7 @@ def variables(quick):
 
 
 def check(variables_):
-    try:
-        ratio = float(variables_.get("density_ratio", 0.5))
-    except ValueError:
-        return "density_ratio must be a number, e.g. --set density_ratio=0.5"
-    if not 0.0 < ratio < 1.0:
-        return (f"density_ratio {ratio:g} does not float: give 0 < density_ratio < 1, "
-                "e.g. --set density_ratio=0.5")
-    model = int(float(variables_.get("model", 1)))
-    if model not in (1, 2, 3, 4):
-        return f"model {model}: the DEM-MPS models are 1, 2, 3 and 4"
-    shape = variables_.get("shape", "sphere")
-    if shape not in ("sphere", "box"):
-        return f"shape '{shape}': give --set shape=sphere or --set shape=box"
-    if shape == "box" and model in SPHERES:
-        return "models 2 and 3 couple host spheres: a box needs model 1 or 4 (--set shape=sphere)"
-    return None
+    return floating.check(variables_, round_shape="sphere", resting=False)
 
 
 def cap_volume(radius, h):
