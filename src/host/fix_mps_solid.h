@@ -100,7 +100,7 @@ class FixMPSSolid : public Fix {
   void gather_spheres();
   void find_overlaps();
   void wetted_densities();
-  void hold_mixture(double dt_mps);
+  std::vector<double> take_held_contact(int &steps);
 
   FixMPS *fluid_ = nullptr;
   std::string fluid_id_;

@@ -222,26 +222,39 @@ void FixMPSSolid::exchange_momentum(double dt_mps, std::vector<double> &viscosit
   const bool model3 = model_ == 3;
   const double mu_l = rho_l * fluid_->viscosity(), mu_s = mu_solid_ < 0.0 ? mu_l : mu_solid_;
   if (model3) viscosity.assign(atom->nlocal, fluid_->viscosity());
+  // Model 3: what held each sphere besides the water over the host steps
+  int held_steps = 0;
+  const std::vector<double> held = model3 ? take_held_contact(held_steps) : std::vector<double>();
   double impulse[3] = {0.0, 0.0, 0.0};
   for (size_t k = 0; k < overlaps_.size();) {
     const int i = overlaps_[k].atom;
-    double du[3] = {0.0, 0.0, 0.0}, eps = 0.0, rho_s = 0.0;
+    double du[3] = {0.0, 0.0, 0.0}, push[3] = {0.0, 0.0, 0.0}, eps = 0.0, rho_s = 0.0;
     for (; k < overlaps_.size() && overlaps_[k].atom == i; ++k) {
       const Overlap &o = overlaps_[k];
+      const double rho_wet = spheres_[o.sphere].rho_wet;
       double target[3];
       mps::rigid_velocity(&v_new[3 * o.sphere], &w_new[3 * o.sphere], o.q, target);
       for (int c = 0; c < dim; ++c) du[c] += o.eps * (target[c] - atom->v[i][c]);
+      if (!held.empty())
+        for (int c = 0; c < dim; ++c)
+          push[c] += o.eps * rho_wet * held[3 * o.sphere + c] /
+                     (held_steps * spheres_[o.sphere].mass);
       eps += o.eps;
-      rho_s += o.eps * spheres_[o.sphere].rho_wet;
+      rho_s += o.eps * rho_wet;
     }
+    // the hold acts on the solid share of the mixture, eps rho_wet / rho_mix
+    // of its velocity; it is no exchange with the water (not in the impulse)
     for (int c = 0; c < dim; ++c) atom->v[i][c] += du[c];
+    if (!held.empty()) {
+      const double rho_mix = mixture(eps, rho_s, rho_l), share = eps > 1.0 ? 1.0 / eps : 1.0;
+      for (int c = 0; c < dim; ++c) atom->v[i][c] += dt_mps * share * push[c] / rho_mix;
+    }
     if (i >= atom->nlocal) continue;
     for (int c = 0; c < dim; ++c) impulse[c] += m_water * du[c];
     if (model3)   // the mixture's dynamic viscosity over its density
       viscosity[i] = mixture(eps, eps * mu_s, mu_l) / mixture(eps, rho_s, rho_l);
   }
   MPI_Allreduce(impulse, &diagnostics_[D_WATER], 3, MPI_DOUBLE, MPI_SUM, world);
-  if (model3) hold_mixture(dt_mps);
 
   // the spheres' opposite impulse, as a force held over the MPS step
   for (int i = 0; i < atom->nlocal; ++i) {
@@ -259,33 +272,20 @@ void FixMPSSolid::exchange_momentum(double dt_mps, std::vector<double> &viscosit
 }
 
 // Model 3: the forces the host gave each sphere besides the water's and
-// gravity (contacts, walls, a setforce) act on the solid share of its mixture
-// particles too, eps rho_wet / rho_mix of their velocity, so that a sphere
-// the floor holds also holds the water it is mixed with (doc/coupling.md,
-// "Model 3 at rest"); their mean over the host steps since the last MPS step
-void FixMPSSolid::hold_mixture(double dt_mps)
+// gravity (contacts, walls, a setforce), summed over the host steps since
+// the last MPS step (their number in steps), 3 per sphere; they act on the
+// solid share of its mixture particles too, so that a sphere the floor holds
+// also holds the water it is mixed with (doc/theory.md, "Model 3 at rest").
+// Empty before the first host step, or when the bodies were indexed anew.
+std::vector<double> FixMPSSolid::take_held_contact(int &steps)
 {
-  const int nbody = bodies_.count();
-  if (held_steps_ == 0 || static_cast<int>(held_contact_.size()) != 3 * nbody) return;
-  const int dim = domain->dimension;
-  const double rho_l = fluid_->fluid_density();
-  for (size_t k = 0; k < overlaps_.size();) {
-    const int i = overlaps_[k].atom;
-    double eps = 0.0, rho_s = 0.0, push[3] = {0.0, 0.0, 0.0};
-    for (; k < overlaps_.size() && overlaps_[k].atom == i; ++k) {
-      const Overlap &o = overlaps_[k];
-      const Sphere &s = spheres_[o.sphere];
-      const double *fc = &held_contact_[3 * static_cast<size_t>(o.sphere)];
-      eps += o.eps;
-      rho_s += o.eps * s.rho_wet;
-      for (int c = 0; c < dim; ++c) push[c] += o.eps * s.rho_wet * fc[c] / (held_steps_ * s.mass);
-    }
-    const double rho_mix = mixture(eps, rho_s, rho_l);
-    const double share = eps > 1.0 ? 1.0 / eps : 1.0;
-    for (int c = 0; c < dim; ++c) atom->v[i][c] += dt_mps * share * push[c] / rho_mix;
-  }
+  std::vector<double> sums;
+  steps = held_steps_;
+  if (held_steps_ > 0 && static_cast<int>(held_contact_.size()) == 3 * bodies_.count())
+    sums = held_contact_;
   std::fill(held_contact_.begin(), held_contact_.end(), 0.0);
   held_steps_ = 0;
+  return sums;
 }
 
 void FixMPSSolid::before_projection()
